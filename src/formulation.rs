@@ -1,0 +1,691 @@
+//! The three state formulations of Chapter V, one physics with different states:
+//!
+//! - [`Full`], 10 states (5.3): [θ, θ̇, Ft1, Ft2, lm1, lm2, l̇m1, l̇m2, a1, a2];
+//! - [`LengthVelocity`], 8 states (5.11): [θ, θ̇, lm1, lm2, l̇m1, l̇m2, a1, a2], with
+//!   Ft = Ft(ltm(θ) − lm);
+//! - [`ForceVelocity`], 8 states (5.15), the thesis's choice and the default:
+//!   [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2], with lm = ltm(θ) − lt(Ft).
+//!
+//! Each formulation only maps its state onto the physical quantities and back; every force law
+//! and every rate is computed once, in this module, for all of them.
+//!
+//! # The slack-tendon guard
+//!
+//! asys.m sets dFt/dt = 0 when the tendon is below its slack length and still shortening, so
+//! that a tendon cannot push. Here the guard is a discrete mode per tendon, with the same
+//! meaning in every formulation: while a tendon is *slack*, its length and force are held and
+//! the fibre length follows the path (dlm/dt = dltm/dt); the fibre velocity state l̇m keeps its
+//! own equation of motion. A tendon turns slack when it reaches its slack length while
+//! shortening, and taut again as soon as it would lengthen. The integrator locates both
+//! instants, so each step integrates a smooth field and the formulations agree to integration
+//! accuracy. The held force is the one at the instant of slackening: 0 N up to the location
+//! tolerance.
+
+use crate::Muscle;
+use crate::activation::activation_rate;
+use crate::geometry::{Geometry, geometry};
+use crate::integrator::OdeSystem;
+use crate::joint::passive_moment;
+use crate::limb::{gravity_moment, inertia};
+use crate::muscle::fiber_force;
+use crate::params::Params;
+use crate::tendon;
+
+/// Inputs of the plant, held constant between communication points.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    /// Neural excitations [u1, u2] of the biceps and triceps group, in [0, 1].
+    pub excitation: [f64; 2],
+    /// Moment applied about the elbow by another model, in N·m, positive in +θ.
+    pub external_moment: f64,
+}
+
+/// The physical state of the forearm, the same quantities in every formulation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PhysicalState {
+    /// θ in rad.
+    pub angle: f64,
+    /// θ̇ in rad/s.
+    pub velocity: f64,
+    /// Ft of biceps and triceps in N.
+    pub tendon_force: [f64; 2],
+    /// lm in m.
+    pub fiber_length: [f64; 2],
+    /// l̇m in m/s (negative when shortening).
+    pub fiber_velocity: [f64; 2],
+    /// a, dimensionless in [0, 1].
+    pub activation: [f64; 2],
+}
+
+impl PhysicalState {
+    /// A state whose fibre lengths are consistent with the tendon forces:
+    /// lm = ltm(θ) − lt(Ft).
+    pub fn from_tendon_forces(
+        p: &Params,
+        angle: f64,
+        velocity: f64,
+        tendon_force: [f64; 2],
+        fiber_velocity: [f64; 2],
+        activation: [f64; 2],
+    ) -> Self {
+        let fiber_length = Muscle::ALL.map(|m| {
+            let mp = p.muscle(m);
+            geometry(m, angle).path_length
+                - tendon::length(
+                    tendon_force[m.index()],
+                    mp.tendon_slack_length,
+                    mp.max_isometric_force,
+                )
+        });
+        Self {
+            angle,
+            velocity,
+            tendon_force,
+            fiber_length,
+            fiber_velocity,
+            activation,
+        }
+    }
+
+    /// At rest at `angle` with both tendons at their slack length and no activation, the
+    /// initial state of the Chapter V scenarios ("accurate" initial values of Section 5.1).
+    pub fn at_rest_slack(p: &Params, angle: f64) -> Self {
+        Self::from_tendon_forces(p, angle, 0.0, [0.0; 2], [0.0; 2], [0.0; 2])
+    }
+
+    /// Tendon length lt = ltm(θ) − lm in m.
+    pub fn tendon_length(&self, muscle: Muscle) -> f64 {
+        geometry(muscle, self.angle).path_length - self.fiber_length[muscle.index()]
+    }
+}
+
+/// One muscle group's physical variables as a formulation's state gives them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MuscleVariables {
+    pub tendon_length: f64,
+    pub tendon_force: f64,
+    pub fiber_length: f64,
+    pub fiber_velocity: f64,
+    pub activation: f64,
+}
+
+/// What every formulation's derivative is assembled from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rates {
+    pub angle_rate: f64,
+    pub velocity_rate: f64,
+    /// dltm/dt in m/s.
+    pub path_rate: [f64; 2],
+    /// dlt/dt in m/s: 0 while the tendon is slack.
+    pub tendon_length_rate: [f64; 2],
+    /// d²lm/dt² from (3.26), in m/s².
+    pub fiber_acceleration: [f64; 2],
+    /// da/dt from (3.3), in 1/s.
+    pub activation_rate: [f64; 2],
+}
+
+/// Which of the three formulations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum FormulationKind {
+    Full,
+    LengthVelocity,
+    #[default]
+    ForceVelocity,
+}
+
+impl FormulationKind {
+    pub const ALL: [Self; 3] = [Self::Full, Self::LengthVelocity, Self::ForceVelocity];
+
+    /// The name used by the FMU parameter `formulation` and the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Full => "full",
+            Self::LengthVelocity => "length_velocity",
+            Self::ForceVelocity => "force_velocity",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|kind| kind.name() == name)
+    }
+
+    /// Number of states.
+    pub fn dimension(self) -> usize {
+        match self {
+            Self::Full => 10,
+            Self::LengthVelocity | Self::ForceVelocity => 8,
+        }
+    }
+}
+
+/// Bit of the integrator's mode that says a tendon is slack.
+pub fn slack_bit(muscle: Muscle) -> u8 {
+    1 << muscle.index()
+}
+
+/// A state formulation: a map between its N states and the physical quantities.
+///
+/// States 0 and 1 are always θ and θ̇, the last two the activations.
+pub trait Formulation<const N: usize>: Copy + Default {
+    const KIND: FormulationKind;
+    /// Names of the states, in order.
+    const STATE_NAMES: [&'static str; N];
+
+    /// The muscles' variables at the state `x`, given the geometry at its angle.
+    fn muscles(p: &Params, geometry: &[Geometry; 2], x: &[f64; N]) -> [MuscleVariables; 2];
+
+    /// The state vector of a physical state.
+    fn state(s: &PhysicalState) -> [f64; N];
+
+    /// dx/dt from the shared rates.
+    fn assemble(p: &Params, muscles: &[MuscleVariables; 2], rates: &Rates) -> [f64; N];
+
+    /// A typical magnitude of each state (1 rad, 1 rad/s, Fo, lo, vmax, 1), which scales the
+    /// absolute tolerance.
+    fn nominal(p: &Params) -> [f64; N];
+
+    /// The physical state at `x`.
+    fn physical(p: &Params, x: &[f64; N]) -> PhysicalState {
+        let m = Self::muscles(p, &geometries(x[0]), x);
+        PhysicalState {
+            angle: x[0],
+            velocity: x[1],
+            tendon_force: m.map(|m| m.tendon_force),
+            fiber_length: m.map(|m| m.fiber_length),
+            fiber_velocity: m.map(|m| m.fiber_velocity),
+            activation: m.map(|m| m.activation),
+        }
+    }
+}
+
+fn geometries(theta: f64) -> [Geometry; 2] {
+    Muscle::ALL.map(|m| geometry(m, theta))
+}
+
+/// The shared dynamics: limb (4.15), fibres (3.26), activation (3.3), and the tendon rates
+/// under the slack guard.
+pub fn rates(
+    p: &Params,
+    theta: f64,
+    theta_dot: f64,
+    geometry: &[Geometry; 2],
+    muscles: &[MuscleVariables; 2],
+    inputs: &Inputs,
+    mode: u8,
+) -> Rates {
+    let (gravity, _) = gravity_moment(p, theta);
+    let (passive, _, _) = passive_moment(theta, theta_dot);
+    let tendon_moment: f64 = (0..2)
+        .map(|i| geometry[i].moment_arm * muscles[i].tendon_force)
+        .sum();
+    let velocity_rate = (gravity - tendon_moment + passive + inputs.external_moment) / inertia(p);
+    let per_muscle = Muscle::ALL.map(|m| {
+        let i = m.index();
+        let mp = p.muscle(m);
+        let v = &muscles[i];
+        let path_rate = geometry[i].path_slope * theta_dot;
+        let tendon_length_rate = if mode & slack_bit(m) != 0 {
+            0.0
+        } else {
+            path_rate - v.fiber_velocity
+        };
+        let fiber = fiber_force(
+            mp,
+            p.options.passive_force_units,
+            v.fiber_length,
+            v.fiber_velocity,
+            v.activation,
+        );
+        (
+            path_rate,
+            tendon_length_rate,
+            (v.tendon_force - fiber.total) / mp.muscle_mass,
+            activation_rate(mp, v.activation, inputs.excitation[i]),
+        )
+    });
+    Rates {
+        angle_rate: theta_dot,
+        velocity_rate,
+        path_rate: per_muscle.map(|r| r.0),
+        tendon_length_rate: per_muscle.map(|r| r.1),
+        fiber_acceleration: per_muscle.map(|r| r.2),
+        activation_rate: per_muscle.map(|r| r.3),
+    }
+}
+
+/// The slack mode the state calls for, coming from `mode` (see the module docs).
+pub fn slack_mode(
+    theta_dot: f64,
+    geometry: &[Geometry; 2],
+    muscles: &[MuscleVariables; 2],
+    p: &Params,
+    mode: u8,
+) -> u8 {
+    Muscle::ALL.iter().fold(0, |next, &m| {
+        let i = m.index();
+        let v = &muscles[i];
+        let lengthening = geometry[i].path_slope * theta_dot - v.fiber_velocity;
+        let slack = if mode & slack_bit(m) != 0 {
+            lengthening < 0.0
+        } else {
+            v.tendon_length < p.muscle(m).tendon_slack_length && lengthening < 0.0
+        };
+        if slack { next | slack_bit(m) } else { next }
+    })
+}
+
+/// dFt/dt = Kt(Ft) dlt/dt, (3.15) with (3.22).
+fn tendon_force_rate(p: &Params, muscle: Muscle, force: f64, length_rate: f64) -> f64 {
+    let mp = p.muscle(muscle);
+    tendon::stiffness(force, mp.tendon_slack_length, mp.max_isometric_force) * length_rate
+}
+
+/// The full model, 10 states (5.3).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Full;
+
+/// The muscle length–velocity model, 8 states (5.11).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LengthVelocity;
+
+/// The tendon force–muscle velocity model, 8 states (5.15).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ForceVelocity;
+
+impl Formulation<10> for Full {
+    const KIND: FormulationKind = FormulationKind::Full;
+    const STATE_NAMES: [&'static str; 10] = [
+        "elbow.angle",
+        "elbow.velocity",
+        "biceps.tendon_force",
+        "triceps.tendon_force",
+        "biceps.fiber_length",
+        "triceps.fiber_length",
+        "biceps.fiber_velocity",
+        "triceps.fiber_velocity",
+        "biceps.activation",
+        "triceps.activation",
+    ];
+
+    fn muscles(_p: &Params, geometry: &[Geometry; 2], x: &[f64; 10]) -> [MuscleVariables; 2] {
+        Muscle::ALL.map(|m| {
+            let i = m.index();
+            MuscleVariables {
+                tendon_length: geometry[i].path_length - x[4 + i],
+                tendon_force: x[2 + i],
+                fiber_length: x[4 + i],
+                fiber_velocity: x[6 + i],
+                activation: x[8 + i],
+            }
+        })
+    }
+
+    fn state(s: &PhysicalState) -> [f64; 10] {
+        [
+            s.angle,
+            s.velocity,
+            s.tendon_force[0],
+            s.tendon_force[1],
+            s.fiber_length[0],
+            s.fiber_length[1],
+            s.fiber_velocity[0],
+            s.fiber_velocity[1],
+            s.activation[0],
+            s.activation[1],
+        ]
+    }
+
+    fn assemble(p: &Params, m: &[MuscleVariables; 2], r: &Rates) -> [f64; 10] {
+        let [b, t] = Muscle::ALL.map(|muscle| {
+            let i = muscle.index();
+            tendon_force_rate(p, muscle, m[i].tendon_force, r.tendon_length_rate[i])
+        });
+        [
+            r.angle_rate,
+            r.velocity_rate,
+            b,
+            t,
+            r.path_rate[0] - r.tendon_length_rate[0],
+            r.path_rate[1] - r.tendon_length_rate[1],
+            r.fiber_acceleration[0],
+            r.fiber_acceleration[1],
+            r.activation_rate[0],
+            r.activation_rate[1],
+        ]
+    }
+
+    fn nominal(p: &Params) -> [f64; 10] {
+        let (b, t) = (&p.biceps, &p.triceps);
+        [
+            1.0,
+            1.0,
+            b.max_isometric_force,
+            t.max_isometric_force,
+            b.optimal_length,
+            t.optimal_length,
+            b.max_velocity,
+            t.max_velocity,
+            1.0,
+            1.0,
+        ]
+    }
+}
+
+impl Formulation<8> for LengthVelocity {
+    const KIND: FormulationKind = FormulationKind::LengthVelocity;
+    const STATE_NAMES: [&'static str; 8] = [
+        "elbow.angle",
+        "elbow.velocity",
+        "biceps.fiber_length",
+        "triceps.fiber_length",
+        "biceps.fiber_velocity",
+        "triceps.fiber_velocity",
+        "biceps.activation",
+        "triceps.activation",
+    ];
+
+    fn muscles(p: &Params, geometry: &[Geometry; 2], x: &[f64; 8]) -> [MuscleVariables; 2] {
+        Muscle::ALL.map(|m| {
+            let i = m.index();
+            let mp = p.muscle(m);
+            let tendon_length = geometry[i].path_length - x[2 + i];
+            let strain = tendon::strain(tendon_length, mp.tendon_slack_length);
+            MuscleVariables {
+                tendon_length,
+                tendon_force: tendon::force(strain, mp.max_isometric_force),
+                fiber_length: x[2 + i],
+                fiber_velocity: x[4 + i],
+                activation: x[6 + i],
+            }
+        })
+    }
+
+    fn state(s: &PhysicalState) -> [f64; 8] {
+        [
+            s.angle,
+            s.velocity,
+            s.fiber_length[0],
+            s.fiber_length[1],
+            s.fiber_velocity[0],
+            s.fiber_velocity[1],
+            s.activation[0],
+            s.activation[1],
+        ]
+    }
+
+    fn assemble(_p: &Params, _m: &[MuscleVariables; 2], r: &Rates) -> [f64; 8] {
+        [
+            r.angle_rate,
+            r.velocity_rate,
+            r.path_rate[0] - r.tendon_length_rate[0],
+            r.path_rate[1] - r.tendon_length_rate[1],
+            r.fiber_acceleration[0],
+            r.fiber_acceleration[1],
+            r.activation_rate[0],
+            r.activation_rate[1],
+        ]
+    }
+
+    fn nominal(p: &Params) -> [f64; 8] {
+        let (b, t) = (&p.biceps, &p.triceps);
+        [
+            1.0,
+            1.0,
+            b.optimal_length,
+            t.optimal_length,
+            b.max_velocity,
+            t.max_velocity,
+            1.0,
+            1.0,
+        ]
+    }
+}
+
+impl Formulation<8> for ForceVelocity {
+    const KIND: FormulationKind = FormulationKind::ForceVelocity;
+    const STATE_NAMES: [&'static str; 8] = [
+        "elbow.angle",
+        "elbow.velocity",
+        "biceps.tendon_force",
+        "triceps.tendon_force",
+        "biceps.fiber_velocity",
+        "triceps.fiber_velocity",
+        "biceps.activation",
+        "triceps.activation",
+    ];
+
+    fn muscles(p: &Params, geometry: &[Geometry; 2], x: &[f64; 8]) -> [MuscleVariables; 2] {
+        Muscle::ALL.map(|m| {
+            let i = m.index();
+            let mp = p.muscle(m);
+            let tendon_length =
+                tendon::length(x[2 + i], mp.tendon_slack_length, mp.max_isometric_force);
+            MuscleVariables {
+                tendon_length,
+                tendon_force: x[2 + i],
+                fiber_length: geometry[i].path_length - tendon_length,
+                fiber_velocity: x[4 + i],
+                activation: x[6 + i],
+            }
+        })
+    }
+
+    fn state(s: &PhysicalState) -> [f64; 8] {
+        [
+            s.angle,
+            s.velocity,
+            s.tendon_force[0],
+            s.tendon_force[1],
+            s.fiber_velocity[0],
+            s.fiber_velocity[1],
+            s.activation[0],
+            s.activation[1],
+        ]
+    }
+
+    fn assemble(p: &Params, m: &[MuscleVariables; 2], r: &Rates) -> [f64; 8] {
+        let [b, t] = Muscle::ALL.map(|muscle| {
+            let i = muscle.index();
+            tendon_force_rate(p, muscle, m[i].tendon_force, r.tendon_length_rate[i])
+        });
+        [
+            r.angle_rate,
+            r.velocity_rate,
+            b,
+            t,
+            r.fiber_acceleration[0],
+            r.fiber_acceleration[1],
+            r.activation_rate[0],
+            r.activation_rate[1],
+        ]
+    }
+
+    fn nominal(p: &Params) -> [f64; 8] {
+        let (b, t) = (&p.biceps, &p.triceps);
+        [
+            1.0,
+            1.0,
+            b.max_isometric_force,
+            t.max_isometric_force,
+            b.max_velocity,
+            t.max_velocity,
+            1.0,
+            1.0,
+        ]
+    }
+}
+
+/// The forearm as an ODE for the integrator, in the formulation `F`.
+#[derive(Debug, Clone, Copy)]
+pub struct ForearmSystem<'a, F> {
+    pub params: &'a Params,
+    pub inputs: Inputs,
+    pub formulation: F,
+}
+
+impl<const N: usize, F: Formulation<N>> OdeSystem<N> for ForearmSystem<'_, F> {
+    fn derivative(&self, _t: f64, x: &[f64; N], mode: u8) -> [f64; N] {
+        let geometry = geometries(x[0]);
+        let muscles = F::muscles(self.params, &geometry, x);
+        let rates = rates(
+            self.params,
+            x[0],
+            x[1],
+            &geometry,
+            &muscles,
+            &self.inputs,
+            mode,
+        );
+        F::assemble(self.params, &muscles, &rates)
+    }
+
+    fn next_mode(&self, _t: f64, x: &[f64; N], mode: u8) -> u8 {
+        let geometry = geometries(x[0]);
+        let muscles = F::muscles(self.params, &geometry, x);
+        slack_mode(x[1], &geometry, &muscles, self.params, mode)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample_state(p: &Params) -> PhysicalState {
+        PhysicalState::from_tendon_forces(p, 0.3, -0.8, [120.0, 35.0], [0.05, -0.02], [0.4, 0.1])
+    }
+
+    fn physical_round_trip<const N: usize, F: Formulation<N>>(p: &Params) {
+        let s = sample_state(p);
+        let back = F::physical(p, &F::state(&s));
+        for (a, b) in [
+            (back.angle, s.angle),
+            (back.velocity, s.velocity),
+            (back.tendon_force[0], s.tendon_force[0]),
+            (back.tendon_force[1], s.tendon_force[1]),
+            (back.fiber_length[0], s.fiber_length[0]),
+            (back.fiber_length[1], s.fiber_length[1]),
+        ] {
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn physical_states_convert_between_formulations() {
+        let p = Params::default();
+        physical_round_trip::<10, Full>(&p);
+        physical_round_trip::<8, LengthVelocity>(&p);
+        physical_round_trip::<8, ForceVelocity>(&p);
+    }
+
+    fn physical_rates<const N: usize, F: Formulation<N>>(
+        p: &Params,
+        s: &PhysicalState,
+        mode: u8,
+    ) -> PhysicalState {
+        // The time derivative of the physical state, by the chain rule through F's map.
+        let system = ForearmSystem {
+            params: p,
+            inputs: Inputs {
+                excitation: [0.7, 0.2],
+                external_moment: 0.4,
+            },
+            formulation: F::default(),
+        };
+        let x = F::state(s);
+        let dx = system.derivative(0.0, &x, mode);
+        let h = 1e-7;
+        let plus: [f64; N] = std::array::from_fn(|i| x[i] + h * dx[i]);
+        let minus: [f64; N] = std::array::from_fn(|i| x[i] - h * dx[i]);
+        let (a, b) = (F::physical(p, &plus), F::physical(p, &minus));
+        let d = |x: f64, y: f64| (x - y) / (2.0 * h);
+        PhysicalState {
+            angle: d(a.angle, b.angle),
+            velocity: d(a.velocity, b.velocity),
+            tendon_force: [0, 1].map(|i| d(a.tendon_force[i], b.tendon_force[i])),
+            fiber_length: [0, 1].map(|i| d(a.fiber_length[i], b.fiber_length[i])),
+            fiber_velocity: [0, 1].map(|i| d(a.fiber_velocity[i], b.fiber_velocity[i])),
+            activation: [0, 1].map(|i| d(a.activation[i], b.activation[i])),
+        }
+    }
+
+    #[test]
+    fn the_formulations_are_one_physics() {
+        // From one consistent physical state, taut and slack, all three give the same rates of
+        // every physical quantity.
+        let p = Params::default();
+        let s = sample_state(&p);
+        for mode in [0, slack_bit(Muscle::Triceps), 3] {
+            let full = physical_rates::<10, Full>(&p, &s, mode);
+            let lv = physical_rates::<8, LengthVelocity>(&p, &s, mode);
+            let fv = physical_rates::<8, ForceVelocity>(&p, &s, mode);
+            for other in [lv, fv] {
+                let pairs = [
+                    (full.angle, other.angle),
+                    (full.velocity, other.velocity),
+                    (full.tendon_force[0], other.tendon_force[0]),
+                    (full.tendon_force[1], other.tendon_force[1]),
+                    (full.fiber_length[0], other.fiber_length[0]),
+                    (full.fiber_length[1], other.fiber_length[1]),
+                    (full.fiber_velocity[0], other.fiber_velocity[0]),
+                    (full.fiber_velocity[1], other.fiber_velocity[1]),
+                    (full.activation[0], other.activation[0]),
+                    (full.activation[1], other.activation[1]),
+                ];
+                // Floors of the finite differences' round-off (the tendon force of the
+                // length–velocity model comes through a stiffness of 2e5 N/m).
+                let floors = [1e-9, 1e-9, 1e-3, 1e-3, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9];
+                for (k, (a, b)) in pairs.into_iter().enumerate() {
+                    assert!(
+                        (a - b).abs() <= 1e-6 * a.abs() + floors[k],
+                        "mode {mode}, quantity {k}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_slack_tendon_holds_its_force_and_the_fibre_follows_the_path() {
+        let p = Params::default();
+        let s = sample_state(&p);
+        let mode = slack_bit(Muscle::Biceps);
+        let r = physical_rates::<8, ForceVelocity>(&p, &s, mode);
+        assert!(r.tendon_force[0].abs() < 1e-6);
+        let path_rate = geometry(Muscle::Biceps, s.angle).path_slope * s.velocity;
+        assert!((r.fiber_length[0] - path_rate).abs() < 1e-9);
+    }
+
+    #[test]
+    fn slack_mode_switches_as_documented() {
+        let p = Params::default();
+        let geometry = geometries(0.0);
+        let base = |tendon_length: f64, fiber_velocity: f64| MuscleVariables {
+            tendon_length,
+            tendon_force: 0.0,
+            fiber_length: 0.1,
+            fiber_velocity,
+            activation: 0.0,
+        };
+        let lts = p.biceps.tendon_slack_length;
+        let triceps = base(p.triceps.tendon_slack_length + 1e-3, 0.0);
+        // At rest (θ̇ = 0), shortening means a lengthening fibre (l̇m > 0).
+        let below_shortening = [base(lts - 1e-9, 0.1), triceps];
+        let below_lengthening = [base(lts - 1e-9, -0.1), triceps];
+        let above_shortening = [base(lts + 1e-9, 0.1), triceps];
+        assert_eq!(slack_mode(0.0, &geometry, &below_shortening, &p, 0), 1);
+        assert_eq!(slack_mode(0.0, &geometry, &below_lengthening, &p, 0), 0);
+        assert_eq!(slack_mode(0.0, &geometry, &above_shortening, &p, 0), 0);
+        // Once slack, only lengthening ends it.
+        assert_eq!(slack_mode(0.0, &geometry, &above_shortening, &p, 1), 1);
+        assert_eq!(slack_mode(0.0, &geometry, &below_lengthening, &p, 1), 0);
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for kind in FormulationKind::ALL {
+            assert_eq!(FormulationKind::from_name(kind.name()), Some(kind));
+        }
+        assert_eq!(FormulationKind::from_name("nonsense"), None);
+        assert_eq!(FormulationKind::default(), FormulationKind::ForceVelocity);
+    }
+}

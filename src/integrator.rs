@@ -1,0 +1,866 @@
+//! Explicit Dormand–Prince 5(4) integrator for an FMU's doStep.
+//!
+//! - Error per step against `atol_i + rtol·|x_i|` in an RMS norm, PI step-size control
+//!   (Hairer, Nørsett & Wanner, *Solving ODEs I*, II.4 and IV.2), the FSAL stage reused.
+//! - Lands exactly on every requested end time and resumes there with the step size it had.
+//! - Discrete modes: the system's right-hand side is evaluated with the mode frozen over each
+//!   step, so every step integrates a smooth field. After an accepted step the mode the system
+//!   calls for is checked; a change is located by bisection on the dense output (Shampine's
+//!   fourth-order interpolant), the step is redone up to that instant, and the integration
+//!   restarts there in the new mode with a fresh first stage.
+//! - The whole state is a plain `Copy` value with a little-endian byte form.
+//! - Failures (a non-finite value, a step below the floor, too many steps) are errors; the
+//!   last accepted state stays in place.
+//!
+//! Why hand-written: at 1 ms communication steps a doStep is one to three steps of an 8-state
+//! system, so per-call overhead dominates. This code allocates nothing, keeps its state in a
+//! value the FMU can copy and serialise, and handles the tendon-slack switch exactly; the
+//! crates on offer (e.g. `differential-equations`) own their state in solver objects and
+//! locate events through callbacks that do not fit a copyable, resumable FMU state.
+
+use thiserror::Error;
+
+/// A right-hand side dx/dt = f(t, x; mode) with an optional discrete mode.
+pub trait OdeSystem<const N: usize> {
+    /// The derivative at `t`, `x` in the discrete mode `mode`.
+    fn derivative(&self, t: f64, x: &[f64; N], mode: u8) -> [f64; N];
+
+    /// The mode the system calls for at `t`, `x` when it was in `mode`.
+    fn next_mode(&self, _t: f64, _x: &[f64; N], mode: u8) -> u8 {
+        mode
+    }
+}
+
+/// Tolerances and limits of the integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings<const N: usize> {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance of each state, in the state's unit.
+    pub atol: [f64; N],
+    /// Smallest step the controller may take, in s.
+    pub min_step: f64,
+    /// Largest step, in s.
+    pub max_step: f64,
+    /// Steps (accepted and rejected) allowed in one call of [`Integrator::advance_to`].
+    pub max_steps_per_call: u64,
+}
+
+impl<const N: usize> Default for Settings<N> {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-6,
+            atol: [1e-8; N],
+            min_step: 1e-12,
+            max_step: f64::INFINITY,
+            max_steps_per_call: 1_000_000,
+        }
+    }
+}
+
+/// Counters of the work done since the integrator was created.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Stats {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub evaluations: u64,
+    pub mode_switches: u64,
+}
+
+/// Why an integration stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum IntegrationError {
+    #[error("state {index} is not finite at t = {t} s")]
+    NonFinite { t: f64, index: usize },
+    #[error("step size {step:e} s fell below the floor {min_step:e} s at t = {t} s")]
+    StepTooSmall { t: f64, step: f64, min_step: f64 },
+    #[error("{steps} steps did not reach t = {target} s from t = {t} s")]
+    TooManySteps { t: f64, target: f64, steps: u64 },
+    #[error(
+        "the system is stiff at t = {t} s (step {step:e} s limited by stability): {steps} steps \
+         did not reach t = {target} s"
+    )]
+    Stiff {
+        t: f64,
+        target: f64,
+        steps: u64,
+        step: f64,
+    },
+    #[error("cannot integrate from t = {t} s to t = {target} s")]
+    InvalidTarget { t: f64, target: f64 },
+}
+
+/// One accepted step with its dense output.
+#[derive(Debug, Clone, Copy)]
+pub struct Segment<const N: usize> {
+    pub t0: f64,
+    pub t1: f64,
+    /// The mode the step was integrated in.
+    pub mode: u8,
+    coefficients: [[f64; N]; 5],
+}
+
+impl<const N: usize> Segment<N> {
+    /// The interpolated state at `t` in [t0, t1].
+    pub fn eval(&self, t: f64) -> [f64; N] {
+        let h = self.t1 - self.t0;
+        let s = if h > 0.0 { (t - self.t0) / h } else { 1.0 };
+        let s1 = 1.0 - s;
+        let [r1, r2, r3, r4, r5] = &self.coefficients;
+        std::array::from_fn(|i| r1[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i]))))
+    }
+}
+
+// Dormand–Prince 5(4) tableau.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Fifth minus fourth order weights.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+// Shampine's dense output.
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+// Step-size control (Hairer's DOPRI5 defaults).
+const SAFETY: f64 = 0.9;
+const PI_BETA: f64 = 0.04;
+const PI_ALPHA: f64 = 0.2 - 0.75 * PI_BETA;
+const MAX_GROWTH: f64 = 10.0;
+const MAX_SHRINK: f64 = 5.0;
+/// h·|λ| beyond which a step counts as limited by stability (Hairer's 3.25).
+const STIFF_PRODUCT: f64 = 3.25;
+/// Consecutive stability-limited steps that make the system count as stiff.
+const STIFF_COUNT: u32 = 15;
+
+/// The state of an integration: time, state, mode, step-size history and counters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Integrator<const N: usize> {
+    t: f64,
+    x: [f64; N],
+    mode: u8,
+    settings: Settings<N>,
+    /// The next step to try; 0 until the first step chooses one.
+    step: f64,
+    /// The last accepted error norm, for the PI controller.
+    previous_error: f64,
+    /// f(t, x) in `mode`, valid when `first_stage_valid`.
+    first_stage: [f64; N],
+    first_stage_valid: bool,
+    stiff_steps: u32,
+    nonstiff_steps: u32,
+    stats: Stats,
+}
+
+struct Trial<const N: usize> {
+    x: [f64; N],
+    error: f64,
+    segment: Segment<N>,
+    last_stage: [f64; N],
+    stability_product: f64,
+}
+
+impl<const N: usize> Integrator<N> {
+    /// Starts at `t`, `x` in `mode`.
+    pub fn new(t: f64, x: [f64; N], mode: u8, settings: Settings<N>) -> Self {
+        Self {
+            t,
+            x,
+            mode,
+            settings,
+            step: 0.0,
+            previous_error: 1e-4,
+            first_stage: [0.0; N],
+            first_stage_valid: false,
+            stiff_steps: 0,
+            nonstiff_steps: 0,
+            stats: Stats::default(),
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    pub fn state(&self) -> &[f64; N] {
+        &self.x
+    }
+
+    pub fn mode(&self) -> u8 {
+        self.mode
+    }
+
+    pub fn settings(&self) -> &Settings<N> {
+        &self.settings
+    }
+
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// Forgets the first stage: call when the right-hand side changed (an input jumped).
+    pub fn restart(&mut self) {
+        self.first_stage_valid = false;
+        self.previous_error = 1e-4;
+    }
+
+    /// Replaces the state and mode; the step-size history is dropped.
+    pub fn reset(&mut self, t: f64, x: [f64; N], mode: u8) {
+        *self = Self::new(t, x, mode, self.settings);
+    }
+
+    /// Integrates to exactly `t_end`.
+    pub fn advance_to<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t_end: f64,
+    ) -> Result<(), IntegrationError> {
+        self.advance_observed(system, t_end, |_| {})
+    }
+
+    /// Integrates to exactly `t_end`, handing every accepted step to `observer`.
+    pub fn advance_observed<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t_end: f64,
+        mut observer: impl FnMut(&Segment<N>),
+    ) -> Result<(), IntegrationError> {
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(IntegrationError::InvalidTarget {
+                t: self.t,
+                target: t_end,
+            });
+        }
+        let mut steps = 0u64;
+        while self.t < t_end {
+            if steps >= self.settings.max_steps_per_call {
+                return Err(self.too_many_steps(t_end, steps));
+            }
+            steps += 1;
+            if !self.first_stage_valid {
+                let (t, x) = (self.t, self.x);
+                self.first_stage = self.evaluate(system, t, &x)?;
+                self.first_stage_valid = true;
+            }
+            if self.step <= 0.0 {
+                self.step = self.initial_step(system, t_end - self.t)?;
+            }
+            let remaining = t_end - self.t;
+            let landing = self.step * 1.01 >= remaining;
+            let h = if landing { remaining } else { self.step };
+            let trial = match self.trial_step(system, h) {
+                Some(trial) if trial.error <= 1.0 => trial,
+                rejected => {
+                    self.reject(rejected.map(|trial| trial.error), h)?;
+                    continue;
+                }
+            };
+            let new_mode = system.next_mode(self.t + h, &trial.x, self.mode);
+            if new_mode != self.mode {
+                self.switch_mode(system, &trial, &mut observer)?;
+                continue;
+            }
+            self.stats.accepted += 1;
+            self.note_stability(trial.stability_product);
+            if !landing || h >= self.step {
+                let growth =
+                    (trial.error.powf(PI_ALPHA) / self.previous_error.powf(PI_BETA) / SAFETY)
+                        .clamp(1.0 / MAX_GROWTH, MAX_SHRINK);
+                self.previous_error = trial.error.max(1e-4);
+                self.step = (h / growth).min(self.settings.max_step);
+            }
+            self.t = if landing { t_end } else { self.t + h };
+            self.x = trial.x;
+            self.first_stage = trial.last_stage;
+            observer(&trial.segment);
+        }
+        Ok(())
+    }
+
+    fn evaluate<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        t: f64,
+        x: &[f64; N],
+    ) -> Result<[f64; N], IntegrationError> {
+        self.stats.evaluations += 1;
+        let dx = system.derivative(t, x, self.mode);
+        match dx.iter().position(|v| !v.is_finite()) {
+            Some(index) => Err(IntegrationError::NonFinite { t: self.t, index }),
+            None => Ok(dx),
+        }
+    }
+
+    /// One Dormand–Prince step of size `h` from the current state; None if a stage or the
+    /// result is not finite.
+    fn trial_step<S: OdeSystem<N>>(&mut self, system: &S, h: f64) -> Option<Trial<N>> {
+        let t = self.t;
+        let x = &self.x;
+        let k1 = &self.first_stage;
+        let mode = self.mode;
+        let combine = |terms: &[(f64, &[f64; N])]| -> [f64; N] {
+            std::array::from_fn(|i| x[i] + h * terms.iter().map(|(a, k)| a * k[i]).sum::<f64>())
+        };
+        let k2 = system.derivative(t + C2 * h, &combine(&[(A21, k1)]), mode);
+        let k3 = system.derivative(t + C3 * h, &combine(&[(A31, k1), (A32, &k2)]), mode);
+        let k4 = system.derivative(
+            t + C4 * h,
+            &combine(&[(A41, k1), (A42, &k2), (A43, &k3)]),
+            mode,
+        );
+        let k5 = system.derivative(
+            t + C5 * h,
+            &combine(&[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+            mode,
+        );
+        let x6 = combine(&[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+        let k6 = system.derivative(t + h, &x6, mode);
+        let x7 = combine(&[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+        let k7 = system.derivative(t + h, &x7, mode);
+        self.stats.evaluations += 6;
+
+        let mut sum = 0.0;
+        let mut stiff_num = 0.0;
+        let mut stiff_den = 0.0;
+        for i in 0..N {
+            let e =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let scale = self.settings.atol[i] + self.settings.rtol * x[i].abs().max(x7[i].abs());
+            sum += (e / scale).powi(2);
+            stiff_num += (k7[i] - k6[i]).powi(2);
+            stiff_den += (x7[i] - x6[i]).powi(2);
+        }
+        let error = (sum / N as f64).sqrt();
+        if !error.is_finite() || k7.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let stability_product = if stiff_den > 0.0 {
+            h * (stiff_num / stiff_den).sqrt()
+        } else {
+            0.0
+        };
+        let diff: [f64; N] = std::array::from_fn(|i| x7[i] - x[i]);
+        let r3: [f64; N] = std::array::from_fn(|i| h * k1[i] - diff[i]);
+        let r4: [f64; N] = std::array::from_fn(|i| diff[i] - h * k7[i] - r3[i]);
+        let r5: [f64; N] = std::array::from_fn(|i| {
+            h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])
+        });
+        Some(Trial {
+            x: x7,
+            error,
+            segment: Segment {
+                t0: t,
+                t1: t + h,
+                mode,
+                coefficients: [*x, diff, r3, r4, r5],
+            },
+            last_stage: k7,
+            stability_product,
+        })
+    }
+
+    /// Shrinks the step after a rejected trial (`error` None: the trial was not finite).
+    fn reject(&mut self, error: Option<f64>, h: f64) -> Result<(), IntegrationError> {
+        self.stats.rejected += 1;
+        let shrink = match error {
+            Some(error) => (error.powf(PI_ALPHA) / SAFETY).min(MAX_SHRINK),
+            None => 4.0,
+        };
+        self.step = h / shrink;
+        if self.step < self.settings.min_step {
+            return Err(match error {
+                None => IntegrationError::NonFinite {
+                    t: self.t,
+                    index: self.x.iter().position(|v| !v.is_finite()).unwrap_or(0),
+                },
+                Some(_) => IntegrationError::StepTooSmall {
+                    t: self.t,
+                    step: self.step,
+                    min_step: self.settings.min_step,
+                },
+            });
+        }
+        Ok(())
+    }
+
+    /// The trial step crossed a mode boundary: locate it, step exactly up to it, switch.
+    fn switch_mode<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        trial: &Trial<N>,
+        observer: &mut impl FnMut(&Segment<N>),
+    ) -> Result<(), IntegrationError> {
+        let segment = &trial.segment;
+        let (mut before, mut after) = (segment.t0, segment.t1);
+        let tolerance = 1e-13 * segment.t1.abs().max(segment.t1 - segment.t0);
+        while after - before > tolerance {
+            let mid = 0.5 * (before + after);
+            if system.next_mode(mid, &segment.eval(mid), self.mode) == self.mode {
+                before = mid;
+            } else {
+                after = mid;
+            }
+        }
+        let h = before - self.t;
+        if h > 0.0 {
+            // The step up to the boundary is shorter than an accepted one, so its error is
+            // within tolerance; it is taken as it comes.
+            let exact = self
+                .trial_step(system, h)
+                .ok_or(IntegrationError::NonFinite {
+                    t: self.t,
+                    index: 0,
+                })?;
+            self.t = before;
+            self.x = exact.x;
+            self.stats.accepted += 1;
+            observer(&exact.segment);
+        }
+        self.mode = system.next_mode(after, &segment.eval(after), self.mode);
+        self.stats.mode_switches += 1;
+        self.first_stage_valid = false;
+        Ok(())
+    }
+
+    fn note_stability(&mut self, product: f64) {
+        if product > STIFF_PRODUCT {
+            self.nonstiff_steps = 0;
+            self.stiff_steps = (self.stiff_steps + 1).min(STIFF_COUNT);
+        } else {
+            self.nonstiff_steps += 1;
+            if self.nonstiff_steps >= 6 {
+                self.stiff_steps = 0;
+            }
+        }
+    }
+
+    fn too_many_steps(&self, target: f64, steps: u64) -> IntegrationError {
+        if self.stiff_steps >= STIFF_COUNT {
+            IntegrationError::Stiff {
+                t: self.t,
+                target,
+                steps,
+                step: self.step,
+            }
+        } else {
+            IntegrationError::TooManySteps {
+                t: self.t,
+                target,
+                steps,
+            }
+        }
+    }
+
+    /// Hairer's starting step: an explicit Euler probe of the second derivative.
+    fn initial_step<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        span: f64,
+    ) -> Result<f64, IntegrationError> {
+        let f0 = self.first_stage;
+        let scale: [f64; N] =
+            std::array::from_fn(|i| self.settings.atol[i] + self.settings.rtol * self.x[i].abs());
+        let rms = |v: &dyn Fn(usize) -> f64| {
+            ((0..N).map(|i| (v(i) / scale[i]).powi(2)).sum::<f64>() / N as f64).sqrt()
+        };
+        let norm_f = rms(&|i| f0[i]);
+        let norm_x = rms(&|i| self.x[i]);
+        let mut h = if norm_f <= 1e-5 || norm_x <= 1e-5 {
+            1e-6
+        } else {
+            0.01 * norm_x / norm_f
+        };
+        h = h.min(self.settings.max_step).min(span);
+        let probe: [f64; N] = std::array::from_fn(|i| self.x[i] + h * f0[i]);
+        let f1 = self.evaluate(system, self.t + h, &probe)?;
+        let second = rms(&|i| f1[i] - f0[i]) / h;
+        let largest = second.max(norm_f);
+        let h1 = if largest <= 1e-15 {
+            (h * 1e-3).max(1e-6)
+        } else {
+            (0.01 / largest).powf(0.2)
+        };
+        Ok((100.0 * h)
+            .min(h1)
+            .min(self.settings.max_step)
+            .max(self.settings.min_step))
+    }
+
+    /// Bytes in [`Self::to_le_bytes`].
+    pub const ENCODED_LEN: usize = 8 * (3 * N + 13) + 2;
+
+    /// The whole integrator as little-endian bytes (settings included).
+    pub fn to_le_bytes(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(Self::ENCODED_LEN);
+        let mut f = |v: f64| out.extend_from_slice(&v.to_le_bytes());
+        f(self.t);
+        self.x.iter().for_each(|&v| f(v));
+        f(self.settings.rtol);
+        self.settings.atol.iter().for_each(|&v| f(v));
+        f(self.settings.min_step);
+        f(self.settings.max_step);
+        f(self.step);
+        f(self.previous_error);
+        self.first_stage.iter().for_each(|&v| f(v));
+        for v in [
+            self.settings.max_steps_per_call,
+            u64::from(self.stiff_steps),
+            u64::from(self.nonstiff_steps),
+            self.stats.accepted,
+            self.stats.rejected,
+            self.stats.evaluations,
+            self.stats.mode_switches,
+        ] {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.push(self.mode);
+        out.push(u8::from(self.first_stage_valid));
+        out
+    }
+
+    /// Reads what [`Self::to_le_bytes`] wrote; None if the length or a field is wrong.
+    pub fn from_le_bytes(bytes: &[u8]) -> Option<Self> {
+        if bytes.len() != Self::ENCODED_LEN {
+            return None;
+        }
+        let mut words = bytes
+            .chunks_exact(8)
+            .map(|c| c.try_into().expect("8 bytes"));
+        let mut f = || f64::from_le_bytes(words.next().expect("length checked"));
+        let t = f();
+        let x = std::array::from_fn(|_| f());
+        let rtol = f();
+        let atol = std::array::from_fn(|_| f());
+        let min_step = f();
+        let max_step = f();
+        let step = f();
+        let previous_error = f();
+        let first_stage = std::array::from_fn(|_| f());
+        let mut u = || f().to_bits();
+        let max_steps_per_call = u();
+        let stiff_steps = u32::try_from(u()).ok()?;
+        let nonstiff_steps = u32::try_from(u()).ok()?;
+        let stats = Stats {
+            accepted: u(),
+            rejected: u(),
+            evaluations: u(),
+            mode_switches: u(),
+        };
+        let tail = &bytes[Self::ENCODED_LEN - 2..];
+        let first_stage_valid = match tail[1] {
+            0 => false,
+            1 => true,
+            _ => return None,
+        };
+        Some(Self {
+            t,
+            x,
+            mode: tail[0],
+            settings: Settings {
+                rtol,
+                atol,
+                min_step,
+                max_step,
+                max_steps_per_call,
+            },
+            step,
+            previous_error,
+            first_stage,
+            first_stage_valid,
+            stiff_steps,
+            nonstiff_steps,
+            stats,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// x'' = −x as a first-order system: x = (cos t, −sin t).
+    struct Oscillator;
+    impl OdeSystem<2> for Oscillator {
+        fn derivative(&self, _t: f64, x: &[f64; 2], _mode: u8) -> [f64; 2] {
+            [x[1], -x[0]]
+        }
+    }
+
+    /// x' = x cos t: x = exp(sin t), a non-autonomous smooth problem.
+    struct Exponential;
+    impl OdeSystem<1> for Exponential {
+        fn derivative(&self, t: f64, x: &[f64; 1], _mode: u8) -> [f64; 1] {
+            [x[0] * t.cos()]
+        }
+    }
+
+    /// A ball under gravity that bounces off the floor with no loss: mode 1 while in
+    /// contact with a stiff spring. Tests the located switch against the closed form.
+    struct Bouncer;
+    impl OdeSystem<2> for Bouncer {
+        fn derivative(&self, _t: f64, x: &[f64; 2], mode: u8) -> [f64; 2] {
+            let contact = if mode == 1 { -1e4 * x[0] } else { 0.0 };
+            [x[1], -9.81 + contact]
+        }
+        fn next_mode(&self, _t: f64, x: &[f64; 2], _mode: u8) -> u8 {
+            u8::from(x[0] < 0.0)
+        }
+    }
+
+    fn fixed_steps<S: OdeSystem<N>, const N: usize>(
+        system: &S,
+        x0: [f64; N],
+        t_end: f64,
+        n: usize,
+    ) -> [f64; N] {
+        // A huge tolerance: every step is accepted, and the step is forced by max_step.
+        let settings = Settings {
+            rtol: 1e3,
+            atol: [1e3; N],
+            max_step: t_end / n as f64,
+            ..Settings::default()
+        };
+        let mut integrator = Integrator::new(0.0, x0, 0, settings);
+        integrator.step = t_end / n as f64;
+        integrator.advance_to(system, t_end).unwrap();
+        assert_eq!(integrator.stats().rejected, 0);
+        *integrator.state()
+    }
+
+    #[test]
+    fn fifth_order_convergence_on_the_harmonic_oscillator() {
+        let t_end: f64 = 2.0;
+        let exact = [t_end.cos(), -t_end.sin()];
+        let errors: Vec<f64> = [8, 16, 32, 64]
+            .iter()
+            .map(|&n| {
+                let x = fixed_steps(&Oscillator, [1.0, 0.0], t_end, n);
+                (x[0] - exact[0]).hypot(x[1] - exact[1])
+            })
+            .collect();
+        for pair in errors.windows(2) {
+            let order = (pair[0] / pair[1]).log2();
+            assert!(
+                (order - 5.0).abs() < 0.3,
+                "observed order {order}: {errors:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn fifth_order_convergence_on_a_non_autonomous_problem() {
+        let t_end: f64 = 3.0;
+        let exact = t_end.sin().exp();
+        let errors: Vec<f64> = [16, 32, 64, 128]
+            .iter()
+            .map(|&n| (fixed_steps(&Exponential, [1.0], t_end, n)[0] - exact).abs())
+            .collect();
+        for pair in errors.windows(2) {
+            let order = (pair[0] / pair[1]).log2();
+            assert!(
+                (order - 5.0).abs() < 0.4,
+                "observed order {order}: {errors:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn dense_output_is_fourth_order_in_the_interior() {
+        // Local interpolation error at the step's midpoint scales as h⁵.
+        let errors: Vec<f64> = [0.2, 0.1, 0.05]
+            .iter()
+            .map(|&h| {
+                let mut integrator = Integrator::new(0.0, [1.0, 0.0], 0, Settings::default());
+                integrator.first_stage = Oscillator.derivative(0.0, &[1.0, 0.0], 0);
+                let trial = integrator.trial_step(&Oscillator, h).unwrap();
+                let mid = trial.segment.eval(0.5 * h);
+                (mid[0] - (0.5 * h).cos()).hypot(mid[1] + (0.5 * h).sin())
+            })
+            .collect();
+        for pair in errors.windows(2) {
+            let order = (pair[0] / pair[1]).log2();
+            assert!(order > 4.7, "observed local order {order}: {errors:?}");
+        }
+    }
+
+    #[test]
+    fn adaptive_error_follows_the_tolerance() {
+        let t_end: f64 = 10.0;
+        let mut previous = f64::INFINITY;
+        for rtol in [1e-4, 1e-6, 1e-8, 1e-10] {
+            let settings = Settings {
+                rtol,
+                atol: [rtol; 2],
+                ..Settings::default()
+            };
+            let mut integrator = Integrator::new(0.0, [1.0, 0.0], 0, settings);
+            integrator.advance_to(&Oscillator, t_end).unwrap();
+            let x = integrator.state();
+            let error = (x[0] - t_end.cos()).hypot(x[1] + t_end.sin());
+            assert!(error < 100.0 * rtol, "rtol {rtol}: error {error}");
+            assert!(error < previous);
+            previous = error;
+        }
+    }
+
+    #[test]
+    fn lands_exactly_on_communication_points_and_resumes() {
+        let mut integrator = Integrator::new(0.0, [1.0], 0, Settings::default());
+        let mut t = 0.0;
+        for k in 1..=1000 {
+            let target = k as f64 * 1e-3;
+            integrator.advance_to(&Exponential, target).unwrap();
+            assert_eq!(integrator.time(), target);
+            t = target;
+        }
+        assert!((integrator.state()[0] - f64::sin(t).exp()).abs() < 1e-7);
+        // Short landing steps do not reset the step size the controller found.
+        let mut coarse = Integrator::new(0.0, [1.0], 0, Settings::default());
+        coarse.advance_to(&Exponential, 1.0).unwrap();
+        assert!(integrator.stats().accepted <= 1000 + coarse.stats().accepted);
+    }
+
+    #[test]
+    fn a_copy_taken_mid_run_continues_bit_for_bit() {
+        let mut original = Integrator::new(0.0, [1.0, 0.0], 0, Settings::default());
+        original.advance_to(&Oscillator, 1.234).unwrap();
+        let mut copy = original;
+        let mut decoded = Integrator::<2>::from_le_bytes(&original.to_le_bytes()).unwrap();
+        assert_eq!(decoded, original);
+        for k in 1..=50 {
+            let target = 1.234 + k as f64 * 0.1;
+            original.advance_to(&Oscillator, target).unwrap();
+            copy.advance_to(&Oscillator, target).unwrap();
+            decoded.advance_to(&Oscillator, target).unwrap();
+        }
+        assert_eq!(copy, original);
+        assert_eq!(decoded, original);
+        assert_eq!(
+            original.state().map(f64::to_bits),
+            copy.state().map(f64::to_bits)
+        );
+    }
+
+    #[test]
+    fn malformed_bytes_are_rejected() {
+        let bytes = Integrator::new(0.0, [1.0, 0.0], 0, Settings::default()).to_le_bytes();
+        assert!(Integrator::<2>::from_le_bytes(&bytes[..bytes.len() - 1]).is_none());
+        assert!(Integrator::<3>::from_le_bytes(&bytes).is_none());
+        let mut bad = bytes.clone();
+        *bad.last_mut().unwrap() = 7;
+        assert!(Integrator::<2>::from_le_bytes(&bad).is_none());
+    }
+
+    #[test]
+    fn located_mode_switch_matches_the_closed_form() {
+        // Dropped from 1 m, the ball reaches the floor at t = sqrt(2/g).
+        let settings = Settings {
+            rtol: 1e-10,
+            atol: [1e-12; 2],
+            ..Settings::default()
+        };
+        let mut integrator = Integrator::new(0.0, [1.0, 0.0], 0, settings);
+        let mut switch_time = None;
+        integrator
+            .advance_observed(&Bouncer, 0.46, |segment| {
+                if switch_time.is_none() && segment.eval(segment.t1)[0] <= 1e-9 {
+                    switch_time = Some(segment.t1);
+                }
+            })
+            .unwrap();
+        let impact = (2.0 / 9.81_f64).sqrt();
+        assert!((switch_time.unwrap() - impact).abs() < 1e-9);
+        assert_eq!(integrator.stats().mode_switches, 1);
+        assert_eq!(integrator.mode(), 1);
+        // Both phases conserve energy: after the bounce the ball flies with g·1 m of it.
+        integrator.advance_to(&Bouncer, 0.8).unwrap();
+        assert_eq!(integrator.mode(), 0);
+        assert_eq!(integrator.stats().mode_switches, 2);
+        let [x, v] = *integrator.state();
+        let energy = 9.81 * x + 0.5 * v * v;
+        assert!((energy - 9.81).abs() < 1e-6 * 9.81, "energy {energy}");
+    }
+
+    struct Blowup;
+    impl OdeSystem<1> for Blowup {
+        fn derivative(&self, _t: f64, x: &[f64; 1], _mode: u8) -> [f64; 1] {
+            [x[0] * x[0]]
+        }
+    }
+
+    #[test]
+    fn a_finite_time_blowup_is_an_error_not_a_nan() {
+        // x' = x², x(0) = 1 explodes at t = 1.
+        let mut integrator = Integrator::new(0.0, [1.0], 0, Settings::default());
+        let err = integrator.advance_to(&Blowup, 2.0).unwrap_err();
+        assert!(matches!(
+            err,
+            IntegrationError::StepTooSmall { .. }
+                | IntegrationError::NonFinite { .. }
+                | IntegrationError::TooManySteps { .. }
+        ));
+        // The last good state stays: finite, just past the pole by the integration error.
+        assert!(integrator.time() < 1.001 && integrator.state()[0].is_finite());
+    }
+
+    struct Stiff;
+    impl OdeSystem<1> for Stiff {
+        fn derivative(&self, t: f64, x: &[f64; 1], _mode: u8) -> [f64; 1] {
+            [-1e7 * (x[0] - t.cos())]
+        }
+    }
+
+    #[test]
+    fn a_stiff_system_fails_with_a_clear_error_in_bounded_time() {
+        let settings = Settings {
+            max_steps_per_call: 20_000,
+            ..Settings::default()
+        };
+        let mut integrator = Integrator::new(0.0, [1.0], 0, settings);
+        let err = integrator.advance_to(&Stiff, 10.0).unwrap_err();
+        assert!(matches!(err, IntegrationError::Stiff { .. }), "{err}");
+        assert!(err.to_string().contains("stiff"));
+    }
+
+    #[test]
+    fn bad_targets_are_rejected() {
+        let mut integrator = Integrator::new(1.0, [1.0], 0, Settings::default());
+        for target in [0.5, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                integrator.advance_to(&Exponential, target),
+                Err(IntegrationError::InvalidTarget { .. })
+            ));
+        }
+        integrator.advance_to(&Exponential, 1.0).unwrap();
+        assert_eq!(integrator.stats().evaluations, 0);
+    }
+}

@@ -1,0 +1,411 @@
+//! The forearm as a simulated plant: parameters, inputs, the integrator's state, and the
+//! derived outputs the FMU publishes.
+
+use crate::Muscle;
+use crate::formulation::{
+    ForceVelocity, ForearmSystem, Formulation, FormulationKind, Full, Inputs, LengthVelocity,
+    PhysicalState,
+};
+use crate::integrator::{IntegrationError, Integrator, OdeSystem, Segment, Settings};
+use crate::params::{InvalidValue, Params, check_excitation};
+use crate::sensors::{OutputMatrix, output_matrix, signals};
+use crate::tendon;
+use thiserror::Error;
+
+/// Tolerances of the integration. `atol` is relative to each state's nominal magnitude
+/// (1 rad, 1 rad/s, Fo, lo, vmax, 1), so one number fits states that differ by 10⁴ in size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances {
+    pub rtol: f64,
+    pub atol: f64,
+    /// Steps allowed in one call of [`Plant::advance_to`]: bounds the time a call can take.
+    pub max_steps_per_call: u64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-6,
+            atol: 1e-8,
+            max_steps_per_call: 200_000,
+        }
+    }
+}
+
+impl Tolerances {
+    pub fn validate(&self) -> Result<(), InvalidValue> {
+        for (name, value) in [("rtol", self.rtol), ("atol", self.atol)] {
+            if !(value.is_finite() && value > 0.0 && value < 1.0) {
+                return Err(InvalidValue::new(name, value, "must lie in (0, 1)"));
+            }
+        }
+        if self.max_steps_per_call == 0 {
+            return Err(InvalidValue::new(
+                "max_steps_per_call",
+                0.0,
+                "must be at least 1",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Why the plant could not be built or stepped.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlantError {
+    #[error(transparent)]
+    Invalid(#[from] InvalidValue),
+    #[error("integration failed: {0}")]
+    Integration(IntegrationError),
+}
+
+/// Everything the plant publishes at an instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outputs {
+    pub state: PhysicalState,
+    /// Tendon strain εt = (lt − lts)/lts of biceps and triceps.
+    pub tendon_strain: [f64; 2],
+    /// The proprioceptor signals y = C x.
+    pub signals: [f64; 8],
+}
+
+impl Outputs {
+    /// Column names as in the interface, `time` excluded.
+    pub const NAMES: [&'static str; 22] = [
+        "elbow.angle",
+        "elbow.velocity",
+        "biceps.activation",
+        "triceps.activation",
+        "biceps.tendon_force",
+        "triceps.tendon_force",
+        "biceps.fiber_length",
+        "triceps.fiber_length",
+        "biceps.fiber_velocity",
+        "triceps.fiber_velocity",
+        "biceps.tendon_strain",
+        "triceps.tendon_strain",
+        "y1",
+        "y2",
+        "y3",
+        "y4",
+        "y5",
+        "y6",
+        "y7",
+        "y8",
+        "biceps.slack",
+        "triceps.slack",
+    ];
+
+    /// Derives the outputs of a physical state (`slack`: the integrator's mode bits).
+    pub fn new(p: &Params, c: &OutputMatrix, state: PhysicalState) -> Self {
+        let tendon_strain = Muscle::ALL
+            .map(|m| tendon::strain(state.tendon_length(m), p.muscle(m).tendon_slack_length));
+        Self {
+            state,
+            tendon_strain,
+            signals: signals(c, &state),
+        }
+    }
+
+    /// The values in the order of [`Self::NAMES`]; `mode` gives the slack flags.
+    pub fn values(&self, mode: u8) -> [f64; 22] {
+        let s = &self.state;
+        let y = &self.signals;
+        [
+            s.angle,
+            s.velocity,
+            s.activation[0],
+            s.activation[1],
+            s.tendon_force[0],
+            s.tendon_force[1],
+            s.fiber_length[0],
+            s.fiber_length[1],
+            s.fiber_velocity[0],
+            s.fiber_velocity[1],
+            self.tendon_strain[0],
+            self.tendon_strain[1],
+            y[0],
+            y[1],
+            y[2],
+            y[3],
+            y[4],
+            y[5],
+            y[6],
+            y[7],
+            f64::from(mode & 1),
+            f64::from((mode >> 1) & 1),
+        ]
+    }
+}
+
+/// Checks a physical state before it starts a simulation.
+pub fn check_state(p: &Params, s: &PhysicalState) -> Result<(), InvalidValue> {
+    let finite = [
+        ("elbow.angle", s.angle),
+        ("elbow.velocity", s.velocity),
+        ("biceps.tendon_force", s.tendon_force[0]),
+        ("triceps.tendon_force", s.tendon_force[1]),
+        ("biceps.fiber_length", s.fiber_length[0]),
+        ("triceps.fiber_length", s.fiber_length[1]),
+        ("biceps.fiber_velocity", s.fiber_velocity[0]),
+        ("triceps.fiber_velocity", s.fiber_velocity[1]),
+    ];
+    for (name, value) in finite {
+        if !value.is_finite() {
+            return Err(InvalidValue::new(name, value, "must be finite"));
+        }
+    }
+    for m in Muscle::ALL {
+        let i = m.index();
+        let a = s.activation[i];
+        if !(a.is_finite() && (0.0..=1.0).contains(&a)) {
+            return Err(InvalidValue::new(
+                format!("{}.activation", m.name()),
+                a,
+                "must lie in [0, 1]",
+            ));
+        }
+        if s.fiber_length[i].is_nan() || s.fiber_length[i] <= 0.0 {
+            return Err(InvalidValue::new(
+                format!("{}.fiber_length", m.name()),
+                s.fiber_length[i],
+                "must be positive",
+            ));
+        }
+        if s.tendon_force[i] < 0.0 {
+            return Err(InvalidValue::new(
+                format!("{}.tendon_force", m.name()),
+                s.tendon_force[i],
+                "a tendon cannot push: must not be negative",
+            ));
+        }
+        let strain = tendon::strain(s.tendon_length(m), p.muscle(m).tendon_slack_length);
+        if strain < -1e-9 {
+            return Err(InvalidValue::new(
+                format!("{}.tendon_strain", m.name()),
+                strain,
+                "a tendon starts taut or at its slack length: lm ≤ ltm(θ) − lts",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The forearm simulated in the formulation `F`.
+#[derive(Debug, Clone, Copy)]
+pub struct Plant<const N: usize, F: Formulation<N>> {
+    params: Params,
+    output_matrix: OutputMatrix,
+    inputs: Inputs,
+    integrator: Integrator<N>,
+    formulation: F,
+}
+
+impl<const N: usize, F: Formulation<N>> Plant<N, F> {
+    /// A plant at rest in `initial` at t = `t0`, with no excitation.
+    pub fn new(
+        params: Params,
+        initial: &PhysicalState,
+        t0: f64,
+        tolerances: Tolerances,
+    ) -> Result<Self, PlantError> {
+        params.validate()?;
+        tolerances.validate()?;
+        check_state(&params, initial)?;
+        let x = F::state(initial);
+        let nominal = F::nominal(&params);
+        let settings = Settings {
+            rtol: tolerances.rtol,
+            atol: nominal.map(|n| n * tolerances.atol),
+            max_steps_per_call: tolerances.max_steps_per_call,
+            ..Settings::default()
+        };
+        let formulation = F::default();
+        let system = ForearmSystem {
+            params: &params,
+            inputs: Inputs::default(),
+            formulation,
+        };
+        let mode = system.next_mode(t0, &x, 0);
+        Ok(Self {
+            params,
+            output_matrix: output_matrix(&params),
+            inputs: Inputs::default(),
+            integrator: Integrator::new(t0, x, mode, settings),
+            formulation,
+        })
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn inputs(&self) -> Inputs {
+        self.inputs
+    }
+
+    pub fn time(&self) -> f64 {
+        self.integrator.time()
+    }
+
+    pub fn integrator(&self) -> &Integrator<N> {
+        &self.integrator
+    }
+
+    /// Sets the inputs for the coming steps; a change restarts the integrator's stages.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), InvalidValue> {
+        check_excitation("u1", inputs.excitation[0])?;
+        check_excitation("u2", inputs.excitation[1])?;
+        if !inputs.external_moment.is_finite() {
+            return Err(InvalidValue::new(
+                "external_moment",
+                inputs.external_moment,
+                "must be finite",
+            ));
+        }
+        if inputs != self.inputs {
+            self.inputs = inputs;
+            self.integrator.restart();
+        }
+        Ok(())
+    }
+
+    /// Integrates to exactly `t_end`; on failure the last accepted state stays.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), PlantError> {
+        self.advance_observed(t_end, |_| {})
+    }
+
+    /// Integrates to `t_end`, handing each accepted step to `observer`.
+    pub fn advance_observed(
+        &mut self,
+        t_end: f64,
+        observer: impl FnMut(&Segment<N>),
+    ) -> Result<(), PlantError> {
+        let system = ForearmSystem {
+            params: &self.params,
+            inputs: self.inputs,
+            formulation: self.formulation,
+        };
+        self.integrator
+            .advance_observed(&system, t_end, observer)
+            .map_err(PlantError::Integration)
+    }
+
+    /// The physical state now.
+    pub fn physical_state(&self) -> PhysicalState {
+        F::physical(&self.params, self.integrator.state())
+    }
+
+    /// The physical state of a formulation state vector, e.g. from a dense output.
+    pub fn physical_state_of(&self, x: &[f64; N]) -> PhysicalState {
+        F::physical(&self.params, x)
+    }
+
+    /// The outputs now.
+    pub fn outputs(&self) -> Outputs {
+        Outputs::new(&self.params, &self.output_matrix, self.physical_state())
+    }
+
+    /// The outputs of a formulation state vector.
+    pub fn outputs_of(&self, x: &[f64; N]) -> Outputs {
+        Outputs::new(&self.params, &self.output_matrix, self.physical_state_of(x))
+    }
+}
+
+/// A plant in a formulation chosen at run time.
+#[derive(Debug, Clone, Copy)]
+pub enum AnyPlant {
+    Full(Plant<10, Full>),
+    LengthVelocity(Plant<8, LengthVelocity>),
+    ForceVelocity(Plant<8, ForceVelocity>),
+}
+
+/// Calls the same expression on whichever plant `$plant` holds.
+macro_rules! dispatch {
+    ($plant:expr, $p:ident => $body:expr) => {
+        match $plant {
+            AnyPlant::Full($p) => $body,
+            AnyPlant::LengthVelocity($p) => $body,
+            AnyPlant::ForceVelocity($p) => $body,
+        }
+    };
+}
+
+impl AnyPlant {
+    pub fn new(
+        kind: FormulationKind,
+        params: Params,
+        initial: &PhysicalState,
+        t0: f64,
+        tolerances: Tolerances,
+    ) -> Result<Self, PlantError> {
+        Ok(match kind {
+            FormulationKind::Full => Self::Full(Plant::new(params, initial, t0, tolerances)?),
+            FormulationKind::LengthVelocity => {
+                Self::LengthVelocity(Plant::new(params, initial, t0, tolerances)?)
+            }
+            FormulationKind::ForceVelocity => {
+                Self::ForceVelocity(Plant::new(params, initial, t0, tolerances)?)
+            }
+        })
+    }
+
+    pub fn kind(&self) -> FormulationKind {
+        match self {
+            Self::Full(_) => FormulationKind::Full,
+            Self::LengthVelocity(_) => FormulationKind::LengthVelocity,
+            Self::ForceVelocity(_) => FormulationKind::ForceVelocity,
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        dispatch!(self, p => p.time())
+    }
+
+    /// The integrator's slack bits (see [`crate::formulation::slack_bit`]).
+    pub fn mode(&self) -> u8 {
+        dispatch!(self, p => p.integrator().mode())
+    }
+
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), InvalidValue> {
+        dispatch!(self, p => p.set_inputs(inputs))
+    }
+
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), PlantError> {
+        dispatch!(self, p => p.advance_to(t_end))
+    }
+
+    /// Integrates to `t_end`, calling `sample(t, outputs, mode)` at each of `times` that
+    /// falls in (now, t_end], interpolated from the dense output.
+    pub fn advance_sampled(
+        &mut self,
+        t_end: f64,
+        times: &mut std::iter::Peekable<impl Iterator<Item = f64>>,
+        mut sample: impl FnMut(f64, &Outputs, u8),
+    ) -> Result<(), PlantError> {
+        dispatch!(self, p => {
+            let view = *p;
+            p.advance_observed(t_end, |segment| {
+                while let Some(&t) = times.peek() {
+                    if t > segment.t1 {
+                        break;
+                    }
+                    sample(t, &view.outputs_of(&segment.eval(t)), segment.mode);
+                    times.next();
+                }
+            })
+        })
+    }
+
+    pub fn physical_state(&self) -> PhysicalState {
+        dispatch!(self, p => p.physical_state())
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        dispatch!(self, p => p.outputs())
+    }
+
+    pub fn stats(&self) -> crate::integrator::Stats {
+        dispatch!(self, p => p.integrator().stats())
+    }
+}

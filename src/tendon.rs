@@ -1,0 +1,134 @@
+//! Tendon force–strain law (3.14), its inverse lt(Ft) (5.13) and stiffness Kt(Ft) (3.22).
+//!
+//! The law is the thesis's as printed: exponential below 2 % strain, linear above. Below
+//! slack (ε < 0) the exponential continues smoothly into compression; the slack-tendon guard
+//! (see [`crate::formulation`]) keeps the model off that branch.
+
+/// a of the exponential fit (3.9), dimensionless.
+pub const EXP_SCALE: f64 = 0.405671;
+/// b of the exponential fit (3.9), dimensionless.
+pub const EXP_RATE: f64 = 40.8421;
+/// Strain at which the law turns linear.
+pub const LINEAR_STRAIN: f64 = 0.02;
+/// Normalised slope of the linear branch, Ft/Fo per unit strain.
+pub const LINEAR_SLOPE: f64 = 37.5;
+/// Normalised offset of the linear branch: −7.6 MPa / 32 MPa (see model.md on (3.14)).
+pub const LINEAR_OFFSET: f64 = 0.2375;
+/// Critical force Ftc/Fo where lt(Ft) and Kt(Ft) switch branch (data.m: 999.375 N of 1950 N).
+pub const CRITICAL_FORCE_RATIO: f64 = 0.5125;
+/// Strain at which a tendon ruptures (Chapter V), for warnings and plots.
+pub const RUPTURE_STRAIN: f64 = 0.10;
+
+/// Tendon strain ε = (lt − lts)/lts.
+pub fn strain(tendon_length: f64, slack_length: f64) -> f64 {
+    (tendon_length - slack_length) / slack_length
+}
+
+/// (3.14): tendon force in N at strain ε, for a maximal isometric force `fo` in N.
+pub fn force(strain: f64, fo: f64) -> f64 {
+    if strain < LINEAR_STRAIN {
+        fo * EXP_SCALE * (EXP_RATE * strain).exp_m1()
+    } else {
+        fo * (LINEAR_SLOPE * strain - LINEAR_OFFSET)
+    }
+}
+
+/// dFt/dlt in N/m as a function of tendon length, the derivative of [`force`].
+pub fn stiffness_at_strain(strain: f64, slack_length: f64, fo: f64) -> f64 {
+    if strain < LINEAR_STRAIN {
+        fo * EXP_SCALE * EXP_RATE * (EXP_RATE * strain).exp() / slack_length
+    } else {
+        fo * LINEAR_SLOPE / slack_length
+    }
+}
+
+/// (5.13): tendon length lt in m that carries the force `ft` in N. Defined for
+/// ft > −a·Fo; below that the exponential branch has no inverse and the result is NaN.
+pub fn length(ft: f64, slack_length: f64, fo: f64) -> f64 {
+    slack_length * (1.0 + strain_at_force(ft, fo))
+}
+
+/// The strain that carries the force `ft`, the inverse of [`force`].
+pub fn strain_at_force(ft: f64, fo: f64) -> f64 {
+    if ft < CRITICAL_FORCE_RATIO * fo {
+        (ft / (EXP_SCALE * fo)).ln_1p() / EXP_RATE
+    } else {
+        (ft / fo + LINEAR_OFFSET) / LINEAR_SLOPE
+    }
+}
+
+/// (3.22): tendon stiffness Kt = dFt/dlt in N/m as a function of the force `ft` in N.
+pub fn stiffness(ft: f64, slack_length: f64, fo: f64) -> f64 {
+    if ft < CRITICAL_FORCE_RATIO * fo {
+        EXP_RATE * (ft + EXP_SCALE * fo) / slack_length
+    } else {
+        LINEAR_SLOPE * fo / slack_length
+    }
+}
+
+/// dKt/dFt in 1/m, the derivative of [`stiffness`] with respect to the force.
+pub fn stiffness_slope(ft: f64, slack_length: f64, fo: f64) -> f64 {
+    if ft < CRITICAL_FORCE_RATIO * fo {
+        EXP_RATE / slack_length
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_support::{assert_close, central_difference};
+
+    const FO: f64 = 1950.0;
+    const LTS: f64 = 0.198;
+
+    #[test]
+    fn force_and_stiffness_are_continuous_at_two_percent() {
+        // The constants are printed to six digits, so the branches meet to about 1e-5.
+        let below = force(LINEAR_STRAIN - 1e-12, FO);
+        let above = force(LINEAR_STRAIN, FO);
+        assert_close(below, above, 1e-5);
+        let k_below = stiffness_at_strain(LINEAR_STRAIN - 1e-12, LTS, FO);
+        let k_above = stiffness_at_strain(LINEAR_STRAIN, LTS, FO);
+        assert_close(k_below, k_above, 1e-5);
+        // The critical force of data.m is where the linear branch starts.
+        assert_close(above, CRITICAL_FORCE_RATIO * FO, 1e-12);
+        assert_eq!(force(0.0, FO), 0.0);
+    }
+
+    #[test]
+    fn length_inverts_force_over_the_range() {
+        for i in 0..=400 {
+            let eps = -0.01 + 0.12 * i as f64 / 400.0;
+            let lt = LTS * (1.0 + eps);
+            let back = length(force(eps, FO), LTS, FO);
+            // The branches of (3.14) meet only to 2e-6·Fo (six-digit constants): near ε = 0.02
+            // that is up to 1e-8 m of tendon length; elsewhere the inverse is exact to rounding.
+            let tolerance = if (eps - LINEAR_STRAIN).abs() < 1e-6 {
+                2e-8
+            } else {
+                1e-14
+            };
+            assert!((back - lt).abs() < tolerance, "ε = {eps}: {back} vs {lt}");
+        }
+    }
+
+    #[test]
+    fn stiffness_is_the_derivative_of_force() {
+        for &eps in &[-0.005, 0.0, 0.004, 0.01, 0.019, 0.021, 0.05, 0.09] {
+            let ft = force(eps, FO);
+            let fd = central_difference(|lt| force(strain(lt, LTS), FO), LTS * (1.0 + eps));
+            assert_close(stiffness(ft, LTS, FO), fd, 1e-6);
+            assert_close(stiffness_at_strain(eps, LTS, FO), fd, 1e-6);
+            let slope = central_difference(|f| stiffness(f, LTS, FO), ft);
+            assert_close(stiffness_slope(ft, LTS, FO), slope, 1e-6);
+        }
+    }
+
+    #[test]
+    fn printed_stiffness_at_the_operating_point() {
+        // model.md: Kt1 at the nominal Ft1 = 48.81338308 N is 173 243 N/m = −A(3,5).
+        assert_close(stiffness(48.81338308, LTS, FO), 173_243.0, 1e-5);
+    }
+}
