@@ -409,3 +409,159 @@ impl AnyPlant {
         dispatch!(self, p => p.integrator().stats())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::operating_point::operating_point;
+    use crate::scenario;
+
+    fn light_muscles(mass: f64) -> scenario::Scenario {
+        let mut s = scenario::active();
+        s.params.biceps.muscle_mass = mass;
+        s.params.triceps.muscle_mass = mass;
+        s
+    }
+
+    #[test]
+    fn a_stiff_muscle_mass_of_a_gram_still_integrates() {
+        // Mm = 1e-3 kg puts an eigenvalue near −Bm/Mm = −1.5e5 /s: the explicit method runs
+        // at its stability limit (≈ 2e-5 s steps) but stays accurate and finishes.
+        let plant = light_muscles(1e-3)
+            .run(FormulationKind::ForceVelocity, Tolerances::default())
+            .unwrap();
+        assert!(plant.stats().accepted > 50_000);
+        let s = plant.physical_state();
+        assert!(s.angle.is_finite() && s.tendon_force.iter().all(|f| f.is_finite()));
+    }
+
+    #[test]
+    fn a_stiffer_system_fails_with_a_clear_error_in_bounded_work() {
+        let s = light_muscles(1e-6);
+        let tolerances = Tolerances::default();
+        let mut plant = AnyPlant::new(
+            FormulationKind::ForceVelocity,
+            s.params,
+            &s.initial,
+            0.0,
+            tolerances,
+        )
+        .unwrap();
+        let err = plant.advance_to(0.1).unwrap_err();
+        let PlantError::Integration(IntegrationError::Stiff { steps, .. }) = err else {
+            panic!("expected a stiffness error, got {err}");
+        };
+        assert_eq!(steps, tolerances.max_steps_per_call);
+        assert!(err.to_string().contains("stiff"), "{err}");
+        // The last good state stays readable.
+        assert!(plant.time() > 0.0 && plant.time() < 0.1);
+        assert!(
+            plant
+                .outputs()
+                .values(plant.mode())
+                .iter()
+                .all(|v| v.is_finite())
+        );
+    }
+
+    fn at_operating_point() -> Plant<8, ForceVelocity> {
+        let p = Params::default();
+        let op = operating_point(&p, 0.0).unwrap();
+        let mut plant = Plant::new(p, &op.state, 0.0, Tolerances::default()).unwrap();
+        plant
+            .set_inputs(Inputs {
+                excitation: op.excitation,
+                external_moment: 0.0,
+            })
+            .unwrap();
+        plant
+    }
+
+    #[test]
+    fn an_input_jump_is_seen_from_the_first_stage() {
+        let mut plant = at_operating_point();
+        plant.advance_to(0.5).unwrap();
+        let jump = Inputs {
+            excitation: [1.0, 0.3],
+            external_moment: -0.5,
+        };
+        let mut fresh = Plant::<8, ForceVelocity>::new(
+            *plant.params(),
+            &plant.physical_state(),
+            0.5,
+            Tolerances::default(),
+        )
+        .unwrap();
+        plant.set_inputs(jump).unwrap();
+        fresh.set_inputs(jump).unwrap();
+        plant.advance_to(0.5 + 2e-3).unwrap();
+        fresh.advance_to(0.5 + 2e-3).unwrap();
+        // A stale first stage would err by about h·(35/384)·Δ(da/dt) ≈ 1e-3 in activation.
+        let (a, b) = (plant.physical_state(), fresh.physical_state());
+        assert!((a.activation[0] - b.activation[0]).abs() < 1e-8);
+        assert!((a.angle - b.angle).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_operating_point_holds_and_a_copy_continues_bit_for_bit() {
+        let mut plant = at_operating_point();
+        plant.advance_to(1.0).unwrap();
+        let mut copy = plant;
+        for k in 1..=100 {
+            plant.advance_to(1.0 + k as f64 * 1e-3).unwrap();
+            copy.advance_to(1.0 + k as f64 * 1e-3).unwrap();
+        }
+        assert_eq!(plant.integrator(), copy.integrator());
+        // The equilibrium is held (it is unstable only through round-off growth).
+        assert!(plant.physical_state().angle.abs() < 1e-6);
+    }
+
+    #[test]
+    fn bad_inputs_and_states_are_rejected_with_their_names() {
+        let mut plant = at_operating_point();
+        for (inputs, name) in [
+            (
+                Inputs {
+                    excitation: [1.5, 0.0],
+                    external_moment: 0.0,
+                },
+                "u1",
+            ),
+            (
+                Inputs {
+                    excitation: [0.0, f64::NAN],
+                    external_moment: 0.0,
+                },
+                "u2",
+            ),
+            (
+                Inputs {
+                    excitation: [0.0, 0.0],
+                    external_moment: f64::INFINITY,
+                },
+                "external_moment",
+            ),
+        ] {
+            assert_eq!(plant.set_inputs(inputs).unwrap_err().name, name);
+        }
+        let p = Params::default();
+        let mut s = PhysicalState::at_rest_slack(&p, 0.0);
+        s.activation[1] = 2.0;
+        let err = Plant::<8, ForceVelocity>::new(p, &s, 0.0, Tolerances::default()).unwrap_err();
+        assert!(
+            err.to_string().starts_with("triceps.activation = 2"),
+            "{err}"
+        );
+        let mut s = PhysicalState::at_rest_slack(&p, 0.0);
+        s.fiber_length[0] += 0.01;
+        let err = Plant::<10, Full>::new(p, &s, 0.0, Tolerances::default()).unwrap_err();
+        assert!(err.to_string().starts_with("biceps.tendon_strain"), "{err}");
+        let bad = Tolerances {
+            rtol: 0.0,
+            ..Tolerances::default()
+        };
+        let s = PhysicalState::at_rest_slack(&p, 0.0);
+        let err = Plant::<8, LengthVelocity>::new(p, &s, 0.0, bad).unwrap_err();
+        assert!(err.to_string().starts_with("rtol = 0"), "{err}");
+    }
+}

@@ -1,1 +1,169 @@
-fn main() {}
+//! `cargo xtask`: the project's tasks.
+
+mod bench;
+mod plot;
+mod suite;
+
+use clap::{Parser, Subcommand};
+use forearm::FormulationKind;
+use forearm::plant::Tolerances;
+use forearm::scenario::{self, Trajectory};
+use std::fs::{self, File};
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(about = "Tasks of the forearm FMU project")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Simulate a Chapter V scenario and write its trajectory as CSV.
+    Simulate {
+        /// passive, passive_5kg, active or active_5kg.
+        #[arg(long)]
+        scenario: String,
+        /// full, length_velocity or force_velocity.
+        #[arg(long, default_value = "force_velocity")]
+        formulation: String,
+        /// Output file; standard output if absent.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Relative tolerance of the integrator.
+        #[arg(long, default_value_t = 1e-6)]
+        rtol: f64,
+        /// Absolute tolerance, relative to each state's nominal size.
+        #[arg(long)]
+        atol: Option<f64>,
+        /// Sampling interval of the CSV in s.
+        #[arg(long, default_value_t = 1e-3)]
+        interval: f64,
+    },
+    /// The main job: simulate, write a CSV and a plot under the output folder.
+    Demo {
+        #[arg(long, default_value = "out")]
+        out_dir: PathBuf,
+    },
+    /// Run every test suite: formatting, lints, Rust tests, Python tests.
+    Test,
+    /// CPU time of the scenarios per formulation and tolerance, and of one right-hand side.
+    Bench {
+        /// Also write the table as Markdown to this file.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+fn main() -> ExitCode {
+    let result = match Cli::parse().task {
+        Task::Simulate {
+            scenario,
+            formulation,
+            out,
+            rtol,
+            atol,
+            interval,
+        } => simulate(
+            &scenario,
+            &formulation,
+            out.as_deref(),
+            rtol,
+            atol,
+            interval,
+        ),
+        Task::Demo { out_dir } => demo(&out_dir),
+        Task::Test => suite::run(),
+        Task::Bench { out } => bench::run(out.as_deref()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The repository root (the parent of xtask/).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
+}
+
+fn tolerances(rtol: f64, atol: Option<f64>) -> Tolerances {
+    Tolerances {
+        rtol,
+        atol: atol.unwrap_or(rtol * 1e-2),
+        ..Tolerances::default()
+    }
+}
+
+fn run_scenario(
+    name: &str,
+    formulation: &str,
+    tolerances: Tolerances,
+    interval: f64,
+) -> Result<Trajectory, String> {
+    let scenario = scenario::by_name(name).ok_or_else(|| {
+        let names: Vec<_> = scenario::all().iter().map(|s| s.name).collect();
+        format!("unknown scenario {name:?}; one of {}", names.join(", "))
+    })?;
+    let kind = FormulationKind::from_name(formulation).ok_or_else(|| {
+        let names: Vec<_> = FormulationKind::ALL.iter().map(|k| k.name()).collect();
+        format!(
+            "unknown formulation {formulation:?}; one of {}",
+            names.join(", ")
+        )
+    })?;
+    if !(interval.is_finite() && interval > 0.0) {
+        return Err(format!("--interval {interval}: must be positive"));
+    }
+    scenario
+        .simulate(kind, tolerances, interval)
+        .map_err(|e| format!("{name} ({formulation}): {e}"))
+}
+
+fn write_csv(trajectory: &Trajectory, path: &Path) -> Result<(), String> {
+    let file = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    trajectory
+        .write_csv(&mut BufWriter::new(file))
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn simulate(
+    name: &str,
+    formulation: &str,
+    out: Option<&Path>,
+    rtol: f64,
+    atol: Option<f64>,
+    interval: f64,
+) -> Result<(), String> {
+    let trajectory = run_scenario(name, formulation, tolerances(rtol, atol), interval)?;
+    match out {
+        Some(path) => write_csv(&trajectory, path),
+        None => trajectory
+            .write_csv(&mut std::io::stdout().lock())
+            .map_err(|e| e.to_string()),
+    }
+}
+
+fn demo(out_dir: &Path) -> Result<(), String> {
+    fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let trajectory = run_scenario("active", "force_velocity", tolerances(1e-8, None), 1e-3)?;
+    let csv = out_dir.join("active.csv");
+    let svg = out_dir.join("active.svg");
+    write_csv(&trajectory, &csv)?;
+    plot::trajectory(
+        &trajectory,
+        "Active scenario (thesis Figure 5.5): 0.1 s biceps pulse",
+        &svg,
+    )?;
+    println!("wrote {} and {}", csv.display(), svg.display());
+    Ok(())
+}
