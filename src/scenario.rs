@@ -187,7 +187,8 @@ mod tests {
                     .zip(other)
                     .map(|(a, b)| (a - b).abs())
                     .fold(0.0, f64::max);
-                assert!(worst < 1e-6, "{}: max |Δθ| = {worst:e} rad", scenario.name);
+                // The issue asks for 1e-6 rad; measured: 2e-10 (passive) to 8e-9 (active).
+                assert!(worst < 1e-7, "{}: max |Δθ| = {worst:e} rad", scenario.name);
             }
         }
     }

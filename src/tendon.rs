@@ -1,8 +1,15 @@
 //! Tendon force–strain law (3.14), its inverse lt(Ft) (5.13) and stiffness Kt(Ft) (3.22).
 //!
-//! The law is the thesis's as printed: exponential below 2 % strain, linear above. Below
-//! slack (ε < 0) the exponential continues smoothly into compression; the slack-tendon guard
-//! (see [`crate::formulation`]) keeps the model off that branch.
+//! The law is the thesis's: exponential below 2 % strain, linear above. Below slack (ε < 0)
+//! the exponential continues smoothly into compression; the slack-tendon guard (see
+//! [`crate::formulation`]) keeps the model off that branch.
+//!
+//! One deviation, in the eighth digit: with the printed a and b the exponential reaches
+//! 0.51250077·Fo at ε = 0.02 while the printed line 37.5 ε − 0.2375 starts at 0.5125·Fo, a
+//! step of 7.7e-7·Fo. A step makes lt(Ft) no inverse of Ft(lt), and so the formulations no
+//! longer one physics. The line's offset here is the value that joins the branches exactly,
+//! 0.23749923…, 3.2e-6 relative below 0.2375, and the branch switch of lt(Ft) and Kt(Ft) is
+//! the force there, 0.51250077·Fo (data.m: 0.5125·Fo).
 
 /// a of the exponential fit (3.9), dimensionless.
 pub const EXP_SCALE: f64 = 0.405671;
@@ -12,10 +19,12 @@ pub const EXP_RATE: f64 = 40.8421;
 pub const LINEAR_STRAIN: f64 = 0.02;
 /// Normalised slope of the linear branch, Ft/Fo per unit strain.
 pub const LINEAR_SLOPE: f64 = 37.5;
-/// Normalised offset of the linear branch: −7.6 MPa / 32 MPa (see model.md on (3.14)).
-pub const LINEAR_OFFSET: f64 = 0.2375;
-/// Critical force Ftc/Fo where lt(Ft) and Kt(Ft) switch branch (data.m: 999.375 N of 1950 N).
-pub const CRITICAL_FORCE_RATIO: f64 = 0.5125;
+/// Normalised offset of the linear branch, 37.5·0.02 − a (exp(0.02 b) − 1), which joins the
+/// branches exactly (printed: 0.2375 = 7.6 MPa / 32 MPa, see model.md on (3.14)).
+pub const LINEAR_OFFSET: f64 = 0.23749923012803642;
+/// Critical force Ftc/Fo where lt(Ft) and Kt(Ft) switch branch: Ft(0.02)/Fo (data.m rounds it
+/// to 0.5125, 999.375 N of 1950 N).
+pub const CRITICAL_FORCE_RATIO: f64 = 0.5125007698719636;
 /// Strain at which a tendon ruptures (Chapter V), for warnings and plots.
 pub const RUPTURE_STRAIN: f64 = 0.10;
 
@@ -84,16 +93,25 @@ mod tests {
     const LTS: f64 = 0.198;
 
     #[test]
+    fn the_joining_constants_follow_from_a_and_b() {
+        let joint = EXP_SCALE * (EXP_RATE * LINEAR_STRAIN).exp_m1();
+        assert_close(CRITICAL_FORCE_RATIO, joint, 1e-15);
+        assert_close(LINEAR_OFFSET, LINEAR_SLOPE * LINEAR_STRAIN - joint, 1e-15);
+        // Within 3.3e-6 of the printed offset and of data.m's critical force.
+        assert_close(LINEAR_OFFSET, 0.2375, 3.3e-6);
+        assert_close(CRITICAL_FORCE_RATIO * 1950.0, 999.375, 2e-6);
+    }
+
+    #[test]
     fn force_and_stiffness_are_continuous_at_two_percent() {
-        // The constants are printed to six digits, so the branches meet to about 1e-5.
-        let below = force(LINEAR_STRAIN - 1e-12, FO);
+        let below = force(LINEAR_STRAIN * (1.0 - f64::EPSILON), FO);
         let above = force(LINEAR_STRAIN, FO);
-        assert_close(below, above, 1e-5);
-        let k_below = stiffness_at_strain(LINEAR_STRAIN - 1e-12, LTS, FO);
+        assert_close(below, above, 1e-13);
+        assert_close(above, CRITICAL_FORCE_RATIO * FO, 1e-15);
+        // The slopes of the printed constants meet to 3e-6.
+        let k_below = stiffness_at_strain(LINEAR_STRAIN * (1.0 - f64::EPSILON), LTS, FO);
         let k_above = stiffness_at_strain(LINEAR_STRAIN, LTS, FO);
-        assert_close(k_below, k_above, 1e-5);
-        // The critical force of data.m is where the linear branch starts.
-        assert_close(above, CRITICAL_FORCE_RATIO * FO, 1e-12);
+        assert_close(k_below, k_above, 3e-6);
         assert_eq!(force(0.0, FO), 0.0);
     }
 

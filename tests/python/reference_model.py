@@ -1,0 +1,431 @@
+"""Independent reference implementation of the forearm musculoskeletal model.
+
+Written from ``shared/spec/model.md`` (and the Matlab ``asys.m`` of the thesis,
+Appendix B) without looking at the Rust sources, so that it can check them.
+
+Only the tendon force–muscle velocity formulation is implemented, with the state
+
+    x = [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2]
+
+(group 1 = biceps, group 2 = triceps; SI units, angles in rad). The fibre length
+is algebraic, lm = ltm(θ) − lt(Ft).
+
+Slack tendons (the ``asys.m`` guard) are treated as a hybrid system. Each tendon
+is either *taut*, dFt/dt = Kt(Ft)·(dltm/dθ·θ̇ − l̇m), or *slack*, dFt/dt = 0 (the
+force is held and lm follows the path). A taut tendon turns slack when
+lt(Ft) < lts, i.e. Ft < 0, while it shortens; a slack tendon turns taut as soon
+as its length rate dltm/dθ·θ̇ − l̇m reaches zero from below. The switches are
+located with ``solve_ivp`` terminal events and the integration restarts in the
+new mode.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+#: Degrees of elbow flexion per radian of θ: φ = 180 (π/2 − θ)/π, dφ/dθ = −180/π.
+DPHI_DTHETA = -180.0 / math.pi
+
+#: Tendon law constants (3.14), (3.22): Ft = Fo·a·(exp(b ε) − 1) below the
+#: critical strain, Fo·(37.5 ε − offset) above it.
+TENDON_A = 0.405671
+TENDON_B = 40.8421
+TENDON_SLOPE = 37.5
+TENDON_CRITICAL_STRAIN = 0.02
+#: Ftc/Fo, the force at which lt(Ft) and Kt(Ft) switch branches: the exponential's value at
+#: the critical strain (data.m rounds it to 0.5125: 999.375 N, 1127.5 N).
+TENDON_CRITICAL_FORCE_RATIO = TENDON_A * math.expm1(TENDON_B * TENDON_CRITICAL_STRAIN)
+#: The offset that joins the branches exactly. The printed 0.2375 leaves a step of
+#: 7.7e-7 Fo at ε = 0.02, which makes lt(Ft) no inverse of Ft(lt); the project's
+#: documented deviation (README, src/tendon.rs) is this value, 3.2e-6 below it.
+TENDON_OFFSET = TENDON_SLOPE * TENDON_CRITICAL_STRAIN - TENDON_CRITICAL_FORCE_RATIO
+
+#: fv(ṽ) = 1 + arctan(FV_SLOPE ṽ); FV_SLOPE = tan 1 so that fv(−1) = 0.
+FV_SLOPE = 1.5574
+
+#: Passive force–length curve (in newtons, as asys.m adds it).
+FPE_SCALE = 0.00291621
+FPE_RATE = 13.1123
+FPE_LINEAR_SLOPE = 7.25
+FPE_LINEAR_OFFSET = 9.6
+FPE_LINEAR_START = 1.4
+
+class Polynomial:
+    """Polynomial in φ (degrees) with its first two derivatives with respect to θ."""
+
+    def __init__(self, coefficients: tuple[float, ...]):
+        """``coefficients[k]`` multiplies φ**k."""
+        self.coefficients = tuple(coefficients)
+        self._d1 = tuple(k * c for k, c in enumerate(self.coefficients))[1:]
+        self._d2 = tuple(k * c for k, c in enumerate(self._d1))[1:]
+
+    @staticmethod
+    def _horner(coefficients: tuple[float, ...], x: float) -> float:
+        result = 0.0
+        for c in reversed(coefficients):
+            result = result * x + c
+        return result
+
+    def __call__(self, theta: float) -> float:
+        return self._horner(self.coefficients, flexion_degrees(theta))
+
+    def d_theta(self, theta: float) -> float:
+        """First derivative with respect to θ (chain rule through φ)."""
+        return self._horner(self._d1, flexion_degrees(theta)) * DPHI_DTHETA
+
+    def d2_theta(self, theta: float) -> float:
+        """Second derivative with respect to θ."""
+        return self._horner(self._d2, flexion_degrees(theta)) * DPHI_DTHETA**2
+
+
+def flexion_degrees(theta: float) -> float:
+    """Elbow flexion φ in degrees for the forearm angle θ in rad."""
+    return 180.0 * (math.pi / 2.0 - theta) / math.pi
+
+
+# Pigeon et al. (1996) fits, metres, φ in degrees: (4.2), (4.3), (A.3), (A.4).
+MOMENT_ARM = (
+    Polynomial((0.014660, 4.5322e-4, 1.8047e-6, -2.9883e-8)),
+    Polynomial((-0.023287, -3.0284e-4, 1.2886e-5, -1.9092e-7, 1.3277e-9, -3.5171e-12)),
+)
+PATH_LENGTH = (
+    Polynomial((0.378, -2.5587e-5, -7.9101e-6, -3.1498e-8, 5.2156e-10)),
+    Polynomial((0.260, 4.0644e-4, 5.2856e-6, -2.2492e-7, 3.3321e-9, -2.3174e-11, 6.1385e-14)),
+)
+
+
+@dataclass(frozen=True)
+class Muscle:
+    """Parameters of one lumped musculotendon group (Table 5.1)."""
+
+    mass: float  # Mm, kg
+    optimal_length: float  # lo, m
+    tendon_slack_length: float  # lts, m
+    max_velocity: float  # vmax, m/s
+    viscosity: float  # Bm, kg/s
+    max_force: float  # Fo, N
+    tau: float  # activation time constant, s
+    beta: float  # activation/deactivation ratio
+
+    @property
+    def critical_force(self) -> float:
+        return TENDON_CRITICAL_FORCE_RATIO * self.max_force
+
+    def tendon_length(self, ft: float) -> float:
+        """lt(Ft), the inverse of the tendon law.
+
+        NaN below −a·Fo, where the law has no inverse: only a rejected trial
+        step of the integrator gets there, and the NaN makes it rejected.
+        """
+        fo, lts = self.max_force, self.tendon_slack_length
+        if ft <= -TENDON_A * fo:
+            return math.nan
+        if ft < self.critical_force:
+            return lts * (1.0 + math.log1p(ft / (TENDON_A * fo)) / TENDON_B)
+        return lts * (1.0 + (ft / fo + TENDON_OFFSET) / TENDON_SLOPE)
+
+    def tendon_stiffness(self, ft: float) -> float:
+        """Kt(Ft) = dFt/dlt."""
+        fo, lts = self.max_force, self.tendon_slack_length
+        if ft < self.critical_force:
+            return TENDON_B * (ft + TENDON_A * fo) / lts
+        return TENDON_SLOPE * fo / lts
+
+    def tendon_force(self, strain: float) -> float:
+        """Ft(ε), the tendon law itself."""
+        if strain < TENDON_CRITICAL_STRAIN:
+            return self.max_force * TENDON_A * math.expm1(TENDON_B * strain)
+        return self.max_force * (TENDON_SLOPE * strain - TENDON_OFFSET)
+
+    def tendon_strain(self, ft: float) -> float:
+        return (self.tendon_length(ft) - self.tendon_slack_length) / self.tendon_slack_length
+
+    def fibre_force(self, lm: float, lm_dot: float, a: float) -> float:
+        """Fm = Fpe(l̃) + Bm l̇m + a Fo fl(l̃) fv(ṽ), Fpe in newtons."""
+        l_norm = lm / self.optimal_length
+        v_norm = lm_dot / self.max_velocity
+        return (
+            passive_force(l_norm)
+            + self.viscosity * lm_dot
+            + a * self.max_force * force_length(l_norm) * force_velocity(v_norm)
+        )
+
+    def activation_rate(self, a: float, u: float) -> float:
+        return (-(self.beta + (1.0 - self.beta) * u) * a + u) / self.tau
+
+    def equilibrium_excitation(self, a: float) -> float:
+        """u that holds the activation a constant."""
+        return self.beta * a / (1.0 - (1.0 - self.beta) * a)
+
+
+def force_length(l_norm: float) -> float:
+    """fl(l̃) = 1 − 4 (l̃ − 1)² on (0.5, 1.5), zero outside (A.1)."""
+    if 0.5 < l_norm < 1.5:
+        return 1.0 - 4.0 * (l_norm - 1.0) ** 2
+    return 0.0
+
+
+def force_velocity(v_norm: float) -> float:
+    """fv(ṽ) = 1 + arctan(1.5574 ṽ) (A.2)."""
+    return 1.0 + math.atan(FV_SLOPE * v_norm)
+
+
+def passive_force(l_norm: float) -> float:
+    """Fpe(l̃) (3.25), returned in newtons as asys.m uses it."""
+    if l_norm <= 1.0:
+        return 0.0
+    if l_norm < FPE_LINEAR_START:
+        return FPE_SCALE * math.expm1(FPE_RATE * (l_norm - 1.0))
+    return FPE_LINEAR_SLOPE * l_norm - FPE_LINEAR_OFFSET
+
+
+def passive_moment(theta: float, theta_dot: float) -> float:
+    """Ligamentous joint moment Mp(θ, θ̇) (4.15)."""
+    return (
+        10.0 * math.exp(-25.0 * (theta + 3.0 * math.pi / 10.0))
+        - math.exp(-25.0 * (math.pi / 2.0 - theta))
+        - 0.7 * theta_dot
+    )
+
+
+@dataclass(frozen=True)
+class Limb:
+    mass: float = 1.43  # m, kg
+    length: float = 0.333  # l, m
+    com_from_distal: float = 0.165  # c, m
+    inertia: float = 0.0575  # I, kg m²
+    gravity: float = 9.81  # g, m/s²
+    hand_mass: float = 0.0  # Mw, kg (adds gravity torque, no inertia, as in asys.m)
+
+    @property
+    def joint_inertia(self) -> float:
+        """J = m (l − c)² + I."""
+        return self.mass * (self.length - self.com_from_distal) ** 2 + self.inertia
+
+    def gravity_moment(self, theta: float) -> float:
+        arm = self.mass * (self.length - self.com_from_distal) + self.hand_mass * self.length
+        return self.gravity * arm * math.cos(theta)
+
+
+BICEPS = Muscle(0.432, 0.15, 0.198, 1.05, 150.0, 1950.0, 0.01, 0.2)
+TRICEPS = Muscle(0.357, 0.102, 0.1793, 0.714, 150.0, 2200.0, 0.01, 0.2)
+
+
+@dataclass(frozen=True)
+class Model:
+    limb: Limb = Limb()
+    muscles: tuple[Muscle, Muscle] = (BICEPS, TRICEPS)
+
+    def with_hand_mass(self, hand_mass: float) -> "Model":
+        return replace(self, limb=replace(self.limb, hand_mass=hand_mass))
+
+    def fibre_length(self, i: int, theta: float, ft: float) -> float:
+        """lm = ltm(θ) − lt(Ft)."""
+        return PATH_LENGTH[i](theta) - self.muscles[i].tendon_length(ft)
+
+    def tendon_length_rate(self, i: int, x) -> float:
+        """dlt/dt = dltm/dθ·θ̇ − l̇m, the quantity the slack guard looks at."""
+        return PATH_LENGTH[i].d_theta(x[0]) * x[1] - x[4 + i]
+
+    def rhs(self, x, u, slack=(False, False)) -> np.ndarray:
+        """dx/dt for the state x, excitations u = (u1, u2) and tendon modes."""
+        theta, theta_dot = x[0], x[1]
+        dx = np.empty(8)
+        torque = self.limb.gravity_moment(theta) + passive_moment(theta, theta_dot)
+        for i, muscle in enumerate(self.muscles):
+            ft, lm_dot, a = x[2 + i], x[4 + i], x[6 + i]
+            torque -= MOMENT_ARM[i](theta) * ft
+            if slack[i]:
+                dx[2 + i] = 0.0
+            else:
+                dx[2 + i] = muscle.tendon_stiffness(ft) * self.tendon_length_rate(i, x)
+            lm = self.fibre_length(i, theta, ft)
+            dx[4 + i] = (ft - muscle.fibre_force(lm, lm_dot, a)) / muscle.mass
+            dx[6 + i] = muscle.activation_rate(a, u[i])
+        dx[0] = theta_dot
+        dx[1] = torque / self.limb.joint_inertia
+        return dx
+
+    def tendon_length_acceleration(self, i: int, x, u) -> float:
+        """d/dt (dltm/dθ·θ̇ − l̇m), independent of the tendon modes."""
+        dx = self.rhs(x, u)
+        path = PATH_LENGTH[i]
+        return path.d2_theta(x[0]) * x[1] ** 2 + path.d_theta(x[0]) * dx[1] - dx[4 + i]
+
+    def initial_slack(self, i: int, x, u) -> bool:
+        """Mode of tendon i at the start of an integration.
+
+        Slack if it is already stretched less than its slack length while
+        shortening. On the boundary (Ft = 0 and not moving) the sign of the
+        length acceleration decides, so that a tendon about to shorten starts
+        slack instead of going into compression.
+        """
+        if x[2 + i] > 0.0:
+            return False
+        rate = self.tendon_length_rate(i, x)
+        if rate != 0.0:
+            return bool(rate < 0.0)
+        return bool(x[2 + i] < 0.0 or self.tendon_length_acceleration(i, x, u) < 0.0)
+
+    def operating_point(self) -> tuple[np.ndarray, np.ndarray]:
+        """Nominal point (6.29)–(6.31) at θ = 0: returns (xn, un).
+
+        θ̇ = l̇m = 0, a2 = u2 = 0. The triceps force balance Ft2 = Fpe(l̃2) is a
+        scalar equation in Ft2; the torque balance then gives Ft1, the biceps force
+        balance a1 and the activation equilibrium u1.
+        """
+        biceps, triceps = self.muscles
+
+        def triceps_balance(ft2):
+            lm2 = self.fibre_length(1, 0.0, ft2)
+            return ft2 - passive_force(lm2 / triceps.optimal_length)
+
+        ft2 = brentq(triceps_balance, 0.0, triceps.critical_force, xtol=1e-15, rtol=1e-15)
+        moment = self.limb.gravity_moment(0.0) + passive_moment(0.0, 0.0)
+        ft1 = (moment - MOMENT_ARM[1](0.0) * ft2) / MOMENT_ARM[0](0.0)
+        l1 = self.fibre_length(0, 0.0, ft1) / biceps.optimal_length
+        a1 = (ft1 - passive_force(l1)) / (biceps.max_force * force_length(l1))
+        u1 = biceps.equilibrium_excitation(a1)
+        return np.array([0.0, 0.0, ft1, ft2, 0.0, 0.0, a1, 0.0]), np.array([u1, 0.0])
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One smooth stretch of a trajectory, between two mode or input switches."""
+
+    t0: float
+    t1: float
+    solution: object  # scipy OdeSolution
+    slack: tuple[bool, bool]
+
+
+class Trajectory:
+    """Piecewise dense solution of the hybrid system."""
+
+    def __init__(self, model: Model, pieces: list[Piece]):
+        self.model = model
+        self.pieces = pieces
+
+    @property
+    def switches(self) -> list[tuple[float, tuple[bool, bool]]]:
+        """(time, new modes) at each piece start."""
+        return [(p.t0, p.slack) for p in self.pieces]
+
+    def _piece_index(self, t: np.ndarray) -> np.ndarray:
+        starts = np.array([p.t0 for p in self.pieces])
+        return np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(self.pieces) - 1)
+
+    def states(self, t) -> np.ndarray:
+        """States at the times t, shape (len(t), 8)."""
+        t = np.asarray(t, dtype=float)
+        index = self._piece_index(t)
+        out = np.empty((t.size, 8))
+        for k, piece in enumerate(self.pieces):
+            mask = index == k
+            if np.any(mask):
+                out[mask] = piece.solution(t[mask]).T
+        return out
+
+    def slack(self, t) -> np.ndarray:
+        """Tendon modes at the times t, shape (len(t), 2), True = slack."""
+        index = self._piece_index(np.asarray(t, dtype=float))
+        return np.array([self.pieces[k].slack for k in index], dtype=bool)
+
+    def fibre_lengths(self, t) -> np.ndarray:
+        x = self.states(t)
+        return np.array([[self.model.fibre_length(i, s[0], s[2 + i]) for i in (0, 1)] for s in x])
+
+    def tendon_strains(self, t) -> np.ndarray:
+        x = self.states(t)
+        return np.array([[m.tendon_strain(s[2 + i]) for i, m in enumerate(self.model.muscles)] for s in x])
+
+
+def _mode_events(model: Model, slack: tuple[bool, bool]):
+    """Terminal events that end the current tendon modes.
+
+    Taut tendon: Ft crossing zero downward (same sign as lt(Ft) − lts, and
+    better conditioned; while taut, a falling Ft means a shortening tendon).
+    Slack tendon: dltm/dθ·θ̇ − l̇m crossing zero upward.
+    """
+    events = []
+    for i in (0, 1):
+        if slack[i]:
+            def event(t, x, i=i):
+                return model.tendon_length_rate(i, x)
+            event.direction = 1.0
+        else:
+            def event(t, x, i=i):
+                return x[2 + i]
+            event.direction = -1.0
+        event.terminal = True
+        events.append(event)
+    return events
+
+
+def simulate(
+    model: Model,
+    x0,
+    segments: list[tuple[float, tuple[float, float]]],
+    t_end: float,
+    rtol: float = 1e-10,
+    atol=None,
+    method: str = "DOP853",
+) -> Trajectory:
+    """Integrate the hybrid system.
+
+    ``segments`` lists (start time, (u1, u2)) of piecewise-constant excitations,
+    the first starting at the initial time. Each excitation switch and each
+    tendon mode switch starts a new ``solve_ivp`` call.
+    """
+    if atol is None:
+        atol = rtol * np.array([1.0, 10.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0])
+    x = np.asarray(x0, dtype=float)
+    t = segments[0][0]
+    u0 = segments[0][1]
+    slack = tuple(model.initial_slack(i, x, u0) for i in (0, 1))
+    pieces: list[Piece] = []
+    bounds = [s[0] for s in segments[1:]] + [t_end]
+    for (_, u), t_stop in zip(segments, bounds):
+        while t < t_stop:
+            result = solve_ivp(
+                lambda s, y: model.rhs(y, u, slack),
+                (t, t_stop),
+                x,
+                method=method,
+                rtol=rtol,
+                atol=atol,
+                dense_output=True,
+                events=_mode_events(model, slack),
+            )
+            if result.status < 0:
+                raise RuntimeError(result.message)
+            pieces.append(Piece(t, result.t[-1], result.sol, slack))
+            t, x = result.t[-1], result.y[:, -1].copy()
+            if result.status == 1:
+                fired = [i for i in (0, 1) if result.t_events[i].size]
+                slack = tuple(not s if i in fired else s for i, s in enumerate(slack))
+    return Trajectory(model, pieces)
+
+
+SCENARIOS = {
+    # name: (hand mass kg, θ0, [(start time, (u1, u2)), ...])
+    "passive": (0.0, 0.0, [(0.0, (0.0, 0.0))]),
+    "passive_5kg": (5.0, 0.0, [(0.0, (0.0, 0.0))]),
+    "active": (0.0, math.pi / 2.0, [(0.0, (1.0, 0.0)), (0.1, (0.0, 0.0))]),
+    "active_5kg": (5.0, math.pi / 2.0, [(0.0, (1.0, 0.0)), (0.1, (0.0, 0.0))]),
+}
+SCENARIO_DURATION = 3.0
+
+
+def simulate_scenario(name: str, rtol: float = 1e-10, method: str = "DOP853") -> Trajectory:
+    """One of the Chapter V scenarios: at rest, Ft = l̇m = a = 0, for 3 s."""
+    hand_mass, theta0, segments = SCENARIOS[name]
+    model = Model().with_hand_mass(hand_mass)
+    x0 = np.zeros(8)
+    x0[0] = theta0
+    return simulate(model, x0, segments, SCENARIO_DURATION, rtol=rtol, method=method)
