@@ -6,6 +6,9 @@
 //! No FMI code lives here: the FMUs map their variables onto [`plant::Plant`].
 
 pub mod activation;
+pub mod codec;
+#[cfg(feature = "fmi")]
+pub mod fmi;
 pub mod formulation;
 pub mod geometry;
 pub mod integrator;

@@ -1,6 +1,7 @@
 //! Model parameters in SI units, with the Table 5.1 / data.m defaults, and their validation.
 
 use crate::Muscle;
+use crate::codec::{Malformed, Reader, Writer};
 use thiserror::Error;
 
 /// How the parallel elastic force Fpe of (3.25) is scaled.
@@ -160,7 +161,89 @@ pub fn check_excitation(name: &str, u: f64) -> Result<(), InvalidValue> {
     }
 }
 
+impl MuscleParams {
+    fn encode(&self, w: &mut Writer) {
+        w.f64s(&[
+            self.muscle_mass,
+            self.optimal_length,
+            self.tendon_slack_length,
+            self.max_velocity,
+            self.damping,
+            self.max_isometric_force,
+            self.activation_time_constant,
+            self.activation_ratio,
+        ]);
+    }
+
+    fn decode(r: &mut Reader) -> Result<Self, Malformed> {
+        let [m, lo, lts, vmax, bm, fo, tau, beta] = r.f64s()?;
+        Ok(Self {
+            muscle_mass: m,
+            optimal_length: lo,
+            tendon_slack_length: lts,
+            max_velocity: vmax,
+            damping: bm,
+            max_isometric_force: fo,
+            activation_time_constant: tau,
+            activation_ratio: beta,
+        })
+    }
+}
+
 impl Params {
+    /// Writes every parameter and option (see [`crate::codec`]).
+    pub fn encode(&self, w: &mut Writer) {
+        w.f64s(&[
+            self.forearm_mass,
+            self.forearm_length,
+            self.com_from_distal,
+            self.forearm_inertia,
+            self.gravity,
+            self.hand_mass,
+        ]);
+        self.biceps.encode(w);
+        self.triceps.encode(w);
+        w.u8(match self.options.passive_force_units {
+            PassiveForceUnits::Newtons => 0,
+            PassiveForceUnits::MaxIsometricForce => 1,
+        });
+        w.u8(match self.options.hand_inertia {
+            HandInertia::Ignored => 0,
+            HandInertia::PointMass => 1,
+        });
+    }
+
+    /// Reads what [`Params::encode`] wrote.
+    pub fn decode(r: &mut Reader) -> Result<Self, Malformed> {
+        let [m, l, c, i, g, mw] = r.f64s()?;
+        let biceps = MuscleParams::decode(r)?;
+        let triceps = MuscleParams::decode(r)?;
+        let passive_force_units = match r.u8()? {
+            0 => PassiveForceUnits::Newtons,
+            1 => PassiveForceUnits::MaxIsometricForce,
+            _ => return Err(Malformed("unknown passive force units")),
+        };
+        let hand_inertia = match r.u8()? {
+            0 => HandInertia::Ignored,
+            1 => HandInertia::PointMass,
+            _ => return Err(Malformed("unknown hand inertia option")),
+        };
+        Ok(Self {
+            forearm_mass: m,
+            forearm_length: l,
+            com_from_distal: c,
+            forearm_inertia: i,
+            gravity: g,
+            hand_mass: mw,
+            biceps,
+            triceps,
+            options: ModelOptions {
+                passive_force_units,
+                hand_inertia,
+            },
+        })
+    }
+
     /// The parameters of one muscle group.
     pub fn muscle(&self, muscle: Muscle) -> &MuscleParams {
         match muscle {
@@ -227,6 +310,21 @@ mod tests {
         let mut p = Params::default();
         change(&mut p);
         p.validate().expect_err("validation should fail")
+    }
+
+    #[test]
+    fn encoding_round_trips() {
+        let mut p = Params::default();
+        p.triceps.damping = 12.5;
+        p.options.hand_inertia = HandInertia::PointMass;
+        let mut bytes = Vec::new();
+        p.encode(&mut Writer(&mut bytes));
+        let mut r = Reader::new(&bytes);
+        assert_eq!(Params::decode(&mut r).unwrap(), p);
+        r.finish().unwrap();
+        let mut bad = bytes.clone();
+        *bad.last_mut().unwrap() = 9;
+        assert!(Params::decode(&mut Reader::new(&bad)).is_err());
     }
 
     #[test]

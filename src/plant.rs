@@ -2,6 +2,7 @@
 //! derived outputs the FMU publishes.
 
 use crate::Muscle;
+use crate::codec::{Malformed, Reader, Writer};
 use crate::formulation::{
     ForceVelocity, ForearmSystem, Formulation, FormulationKind, Full, Inputs, LengthVelocity,
     PhysicalState,
@@ -310,6 +311,33 @@ impl<const N: usize, F: Formulation<N>> Plant<N, F> {
     pub fn outputs_of(&self, x: &[f64; N]) -> Outputs {
         Outputs::new(&self.params, &self.output_matrix, self.physical_state_of(x))
     }
+
+    fn encode(&self, w: &mut Writer) {
+        self.params.encode(w);
+        w.f64s(&[
+            self.inputs.excitation[0],
+            self.inputs.excitation[1],
+            self.inputs.external_moment,
+        ]);
+        w.bytes(&self.integrator.to_le_bytes());
+    }
+
+    fn decode(r: &mut Reader) -> Result<Self, Malformed> {
+        let params = Params::decode(r)?;
+        let [u1, u2, external_moment] = r.f64s()?;
+        let integrator = Integrator::from_le_bytes(r.bytes()?)
+            .ok_or(Malformed("the integrator state is malformed"))?;
+        Ok(Self {
+            output_matrix: output_matrix(&params),
+            params,
+            inputs: Inputs {
+                excitation: [u1, u2],
+                external_moment,
+            },
+            integrator,
+            formulation: F::default(),
+        })
+    }
 }
 
 /// A plant in a formulation chosen at run time.
@@ -407,6 +435,26 @@ impl AnyPlant {
 
     pub fn stats(&self) -> crate::integrator::Stats {
         dispatch!(self, p => p.integrator().stats())
+    }
+
+    /// Writes the whole plant: formulation, parameters, inputs and integrator.
+    pub fn encode(&self, w: &mut Writer) {
+        w.u8(match self.kind() {
+            FormulationKind::Full => 0,
+            FormulationKind::LengthVelocity => 1,
+            FormulationKind::ForceVelocity => 2,
+        });
+        dispatch!(self, p => p.encode(w));
+    }
+
+    /// Reads what [`AnyPlant::encode`] wrote.
+    pub fn decode(r: &mut Reader) -> Result<Self, Malformed> {
+        Ok(match r.u8()? {
+            0 => Self::Full(Plant::decode(r)?),
+            1 => Self::LengthVelocity(Plant::decode(r)?),
+            2 => Self::ForceVelocity(Plant::decode(r)?),
+            _ => return Err(Malformed("unknown formulation")),
+        })
     }
 }
 
@@ -514,6 +562,31 @@ mod tests {
         assert_eq!(plant.integrator(), copy.integrator());
         // The equilibrium is held (it is unstable only through round-off growth).
         assert!(plant.physical_state().angle.abs() < 1e-6);
+    }
+
+    #[test]
+    fn an_encoded_plant_continues_bit_for_bit() {
+        let s = scenario::active();
+        for kind in FormulationKind::ALL {
+            let mut plant =
+                AnyPlant::new(kind, s.params, &s.initial, 0.0, Tolerances::default()).unwrap();
+            plant
+                .set_inputs(Inputs {
+                    excitation: [1.0, 0.0],
+                    external_moment: 0.0,
+                })
+                .unwrap();
+            plant.advance_to(0.05).unwrap();
+            let mut bytes = Vec::new();
+            plant.encode(&mut Writer(&mut bytes));
+            let mut reader = Reader::new(&bytes);
+            let mut copy = AnyPlant::decode(&mut reader).unwrap();
+            reader.finish().unwrap();
+            plant.advance_to(0.3).unwrap();
+            copy.advance_to(0.3).unwrap();
+            assert_eq!(plant.outputs(), copy.outputs());
+            assert!(AnyPlant::decode(&mut Reader::new(&bytes[..bytes.len() - 3])).is_err());
+        }
     }
 
     #[test]

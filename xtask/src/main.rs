@@ -1,6 +1,7 @@
 //! `cargo xtask`: the project's tasks.
 
 mod bench;
+mod fmu;
 mod plot;
 mod suite;
 
@@ -48,6 +49,10 @@ enum Task {
         #[arg(long, default_value = "out")]
         out_dir: PathBuf,
     },
+    /// Build the FMUs in release mode and package them under target/fmu/.
+    Fmu,
+    /// Write modelDescription/*.xml from the FMUs' variable tables.
+    ModelDescriptions,
     /// Run every test suite: formatting, lints, Rust tests, Python tests.
     Test,
     /// CPU time of the scenarios per formulation and tolerance, and of one right-hand side.
@@ -76,6 +81,8 @@ fn main() -> ExitCode {
             interval,
         ),
         Task::Demo { out_dir } => demo(&out_dir),
+        Task::Fmu => fmu::package_all().map(|_| ()),
+        Task::ModelDescriptions => fmu::write_model_descriptions(),
         Task::Test => suite::run(),
         Task::Bench { out } => bench::run(out.as_deref()),
     };

@@ -1,0 +1,408 @@
+//! Variable tables and the modelDescription.xml generated from them.
+
+use std::fmt::Write as _;
+
+/// An FMI 3 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Independent,
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+}
+
+/// An FMI 3 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Continuous,
+}
+
+/// An FMI 3 initial attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+/// An SI unit with its base-unit exponents.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Unit {
+    pub name: &'static str,
+    /// Exponents of kg, m, s and rad (the only base units this model needs).
+    pub kg: i8,
+    pub m: i8,
+    pub s: i8,
+    pub rad: i8,
+}
+
+/// A physical quantity: a Float64Type of the model description with its unit. Variables
+/// carry their unit through it (`declaredType`), as the Reference-FMUs do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Quantity {
+    pub name: &'static str,
+    pub unit: &'static Unit,
+}
+
+/// An enumeration type with its items, numbered from 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Enumeration {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// Item names and descriptions.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl Enumeration {
+    /// The item called `name`, as its FMI value (1-based).
+    pub fn value_of(&self, name: &str) -> Option<i64> {
+        self.items
+            .iter()
+            .position(|(item, _)| *item == name)
+            .map(|k| k as i64 + 1)
+    }
+
+    /// The name of the item with FMI value `value`.
+    pub fn name_of(&self, value: i64) -> Option<&'static str> {
+        usize::try_from(value - 1)
+            .ok()
+            .and_then(|k| self.items.get(k))
+            .map(|(name, _)| *name)
+    }
+}
+
+/// The type and value attributes of a variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Kind {
+    Float64 {
+        quantity: &'static Quantity,
+        start: Option<f64>,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    Enumeration {
+        declared_type: &'static Enumeration,
+        start: i64,
+    },
+}
+
+/// One variable of an FMU's table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub kind: Kind,
+}
+
+impl Variable {
+    /// The lower bound of a Float64 variable.
+    pub fn min(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Float64 { min, .. } => min,
+            Kind::Enumeration { .. } => None,
+        }
+    }
+
+    /// The upper bound of a Float64 variable.
+    pub fn max(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Float64 { max, .. } => max,
+            Kind::Enumeration { .. } => None,
+        }
+    }
+}
+
+/// What modelDescription.xml says about an FMU besides its variables.
+#[derive(Debug, Clone, Copy)]
+pub struct Description {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub instantiation_token: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub variables: &'static [Variable],
+    pub enumerations: &'static [&'static Enumeration],
+    /// Output value references and the inputs each depends on directly (none: no
+    /// feedthrough).
+    pub outputs: &'static [(u32, &'static [u32])],
+    /// Variables computed during initialisation and the parameters they depend on.
+    pub initial_unknowns: &'static [(u32, &'static [u32])],
+    pub default_experiment: (f64, f64, f64),
+}
+
+/// Log categories every FMU of this project offers, with their descriptions.
+pub const LOG_CATEGORIES: [(&str, &str); 5] = [
+    (
+        "logEvents",
+        "Mode changes: tendons turning slack or taut, initialisation, resets",
+    ),
+    ("logStatusWarning", "Calls that returned fmi3Warning"),
+    (
+        "logStatusError",
+        "Calls that returned fmi3Error or fmi3Discard",
+    ),
+    ("logStatusFatal", "Calls that returned fmi3Fatal"),
+    ("logAll", "Every call and every message"),
+];
+
+fn xml_escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A float as FMI wants it: shortest round-trip form, with a decimal point or exponent.
+fn number(value: f64) -> String {
+    let text = format!("{value:?}");
+    if text.contains(['.', 'e', 'E', 'i', 'N']) {
+        text
+    } else {
+        format!("{text}.0")
+    }
+}
+
+impl Description {
+    /// The quantities the variables use, each once, in order of first use.
+    fn quantities(&self) -> Vec<&'static Quantity> {
+        let mut quantities: Vec<&'static Quantity> = vec![];
+        for v in self.variables {
+            if let Kind::Float64 { quantity, .. } = v.kind
+                && !quantities.iter().any(|q| q.name == quantity.name)
+            {
+                quantities.push(quantity);
+            }
+        }
+        quantities
+    }
+
+    /// The units of those quantities, each once.
+    fn units(&self) -> Vec<&'static Unit> {
+        let mut units: Vec<&'static Unit> = vec![];
+        for q in self.quantities() {
+            if !units.iter().any(|u| u.name == q.unit.name) {
+                units.push(q.unit);
+            }
+        }
+        units
+    }
+
+    /// The variable with value reference `vr`.
+    pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.value_reference == vr)
+    }
+
+    /// The variable called `name`.
+    pub fn variable_named(&self, name: &str) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The modelDescription.xml text.
+    pub fn to_xml(&self) -> String {
+        let mut x = String::new();
+        let e = xml_escape;
+        let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+        let _ = writeln!(
+            x,
+            r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" description="{}" version="{}" instantiationToken="{}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">"#,
+            e(self.model_name),
+            e(self.description),
+            e(self.version),
+            e(self.instantiation_token),
+        );
+        let _ = writeln!(
+            x,
+            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
+            e(self.model_identifier)
+        );
+        let _ = writeln!(x, "  <UnitDefinitions>");
+        for unit in self.units() {
+            let mut base = String::new();
+            for (symbol, exponent) in [
+                ("kg", unit.kg),
+                ("m", unit.m),
+                ("s", unit.s),
+                ("rad", unit.rad),
+            ] {
+                if exponent != 0 {
+                    let _ = write!(base, r#" {symbol}="{exponent}""#);
+                }
+            }
+            if base.is_empty() {
+                let _ = writeln!(x, r#"    <Unit name="{}"/>"#, e(unit.name));
+            } else {
+                let _ = writeln!(x, r#"    <Unit name="{}">"#, e(unit.name));
+                let _ = writeln!(x, "      <BaseUnit{base}/>");
+                let _ = writeln!(x, "    </Unit>");
+            }
+        }
+        let _ = writeln!(x, "  </UnitDefinitions>");
+        let _ = writeln!(x, "  <TypeDefinitions>");
+        for q in self.quantities() {
+            let _ = writeln!(
+                x,
+                r#"    <Float64Type name="{}" unit="{}"/>"#,
+                e(q.name),
+                e(q.unit.name)
+            );
+        }
+        for t in self.enumerations {
+            let _ = writeln!(
+                x,
+                r#"    <EnumerationType name="{}" description="{}">"#,
+                e(t.name),
+                e(t.description)
+            );
+            for (k, (item, description)) in t.items.iter().enumerate() {
+                let _ = writeln!(
+                    x,
+                    r#"      <Item name="{}" value="{}" description="{}"/>"#,
+                    e(item),
+                    k + 1,
+                    e(description)
+                );
+            }
+            let _ = writeln!(x, "    </EnumerationType>");
+        }
+        let _ = writeln!(x, "  </TypeDefinitions>");
+        let _ = writeln!(x, "  <LogCategories>");
+        for (name, description) in LOG_CATEGORIES {
+            let _ = writeln!(
+                x,
+                r#"    <Category name="{name}" description="{}"/>"#,
+                e(description)
+            );
+        }
+        let _ = writeln!(x, "  </LogCategories>");
+        let (start, stop, step) = self.default_experiment;
+        let _ = writeln!(
+            x,
+            r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
+            number(start),
+            number(stop),
+            number(step)
+        );
+        let _ = writeln!(x, "  <ModelVariables>");
+        for v in self.variables {
+            x.push_str(&variable_xml(v));
+        }
+        let _ = writeln!(x, "  </ModelVariables>");
+        let _ = writeln!(x, "  <ModelStructure>");
+        for (vr, dependencies) in self.outputs {
+            let _ = writeln!(x, "    {}", unknown("Output", *vr, dependencies));
+        }
+        for (vr, dependencies) in self.initial_unknowns {
+            let _ = writeln!(x, "    {}", unknown("InitialUnknown", *vr, dependencies));
+        }
+        let _ = writeln!(x, "  </ModelStructure>");
+        let _ = writeln!(x, "</fmiModelDescription>");
+        x
+    }
+}
+
+fn unknown(element: &str, vr: u32, dependencies: &[u32]) -> String {
+    if dependencies.is_empty() {
+        return format!(r#"<{element} valueReference="{vr}" dependencies=""/>"#);
+    }
+    let list: Vec<String> = dependencies.iter().map(u32::to_string).collect();
+    let kinds = vec!["dependent"; dependencies.len()];
+    format!(
+        r#"<{element} valueReference="{vr}" dependencies="{}" dependenciesKind="{}"/>"#,
+        list.join(" "),
+        kinds.join(" ")
+    )
+}
+
+fn variable_xml(v: &Variable) -> String {
+    let e = xml_escape;
+    let causality = match v.causality {
+        Causality::Independent => "independent",
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    };
+    let variability = match v.variability {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+    };
+    let mut attributes = format!(
+        r#"name="{}" valueReference="{}" description="{}" causality="{causality}" variability="{variability}""#,
+        e(v.name),
+        v.value_reference,
+        e(v.description)
+    );
+    if let Some(initial) = v.initial {
+        let initial = match initial {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        };
+        let _ = write!(attributes, r#" initial="{initial}""#);
+    }
+    match v.kind {
+        Kind::Float64 {
+            quantity,
+            start,
+            min,
+            max,
+        } => {
+            let _ = write!(attributes, r#" declaredType="{}""#, e(quantity.name));
+            for (name, value) in [("min", min), ("max", max), ("start", start)] {
+                if let Some(value) = value {
+                    let _ = write!(attributes, r#" {name}="{}""#, number(value));
+                }
+            }
+            format!("    <Float64 {attributes}/>\n")
+        }
+        Kind::Enumeration {
+            declared_type,
+            start,
+        } => format!(
+            "    <Enumeration {attributes} declaredType=\"{}\" start=\"{start}\"/>\n",
+            e(declared_type.name)
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_keep_a_decimal_point_and_round_trip() {
+        assert_eq!(number(0.0), "0.0");
+        assert_eq!(number(3.0), "3.0");
+        assert_eq!(number(0.001), "0.001");
+        assert_eq!(number(1e-12), "1e-12");
+        let value = 0.1 + 0.2;
+        assert_eq!(number(value).parse::<f64>().unwrap(), value);
+    }
+
+    #[test]
+    fn enumerations_number_their_items_from_one() {
+        const E: Enumeration = Enumeration {
+            name: "T",
+            description: "",
+            items: &[("a", ""), ("b", "")],
+        };
+        assert_eq!(E.value_of("b"), Some(2));
+        assert_eq!(E.name_of(1), Some("a"));
+        assert_eq!(E.name_of(0), None);
+        assert_eq!(E.name_of(3), None);
+    }
+
+    #[test]
+    fn text_is_escaped() {
+        assert_eq!(
+            xml_escape(r#"a<b & "c">"#),
+            "a&lt;b &amp; &quot;c&quot;&gt;"
+        );
+    }
+}

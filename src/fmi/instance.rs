@@ -1,0 +1,764 @@
+//! One FMU instance: the FMI 3.0 co-simulation state machine, argument and value checks,
+//! logging, and saved FMU states. Safe Rust; the C boundary is in [`super::export`].
+
+use super::description::{Causality, Kind, LOG_CATEGORIES, Variability, Variable};
+use super::{Category, Log, Model};
+use crate::codec::{Reader, Writer};
+use std::cell::RefCell;
+use std::fmt;
+
+/// The result of an fmi3 call.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+}
+
+/// The states of the co-simulation state machine this FMU can be in (no configuration or
+/// event mode: it has no structural parameters, clocks or events for the importer).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepMode,
+    Terminated,
+    /// After fmi3Fatal: only fmi3FreeInstance is left.
+    Broken,
+}
+
+impl State {
+    fn bit(self) -> u8 {
+        match self {
+            Self::Instantiated => 1,
+            Self::InitializationMode => 2,
+            Self::StepMode => 4,
+            Self::Terminated => 8,
+            Self::Broken => 16,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Self::Instantiated => "Instantiated",
+            Self::InitializationMode => "InitializationMode",
+            Self::StepMode => "StepMode",
+            Self::Terminated => "Terminated",
+            Self::Broken => "StartAndEnd (after fmi3Fatal)",
+        }
+    }
+
+    fn code(self) -> u8 {
+        self.bit().trailing_zeros() as u8
+    }
+
+    fn from_code(code: u8) -> Option<Self> {
+        [
+            Self::Instantiated,
+            Self::InitializationMode,
+            Self::StepMode,
+            Self::Terminated,
+        ]
+        .into_iter()
+        .find(|s| s.code() == code)
+    }
+}
+
+/// Sets of states in which a function may be called.
+pub mod allowed {
+    pub const INSTANTIATED: u8 = 1;
+    pub const INITIALIZATION: u8 = 2;
+    pub const STEP: u8 = 4;
+    pub const TERMINATED: u8 = 8;
+    /// Every state of the "FMU state settable" super state.
+    pub const SETTABLE: u8 = INSTANTIATED | INITIALIZATION | STEP | TERMINATED;
+    /// fmi3Get*: values are defined in every state; after an error only for diagnosis.
+    pub const GET: u8 = SETTABLE;
+    /// fmi3Set*: further restricted by each variable's causality and variability.
+    pub const SET: u8 = INSTANTIATED | INITIALIZATION | STEP;
+    /// Functions this FMU does not provide in any state.
+    pub const NONE: u8 = 0;
+}
+
+/// A message sink provided by the importer (see [`super::export`]).
+pub trait Sink {
+    fn emit(&self, status: Status, category: &str, message: &str);
+}
+
+/// Which log categories are on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Filter([bool; LOG_CATEGORIES.len()]);
+
+impl Filter {
+    fn new(logging_on: bool) -> Self {
+        // Warnings, errors and fatal errors are reported unless switched off; events and
+        // the trace of every call only when logging is on.
+        Self([logging_on, true, true, true, logging_on])
+    }
+
+    fn index(category: Category) -> usize {
+        match category {
+            Category::Events => 0,
+            Category::Warning => 1,
+            Category::Error => 2,
+            Category::Fatal => 3,
+        }
+    }
+
+    fn enabled(&self, category: Category) -> bool {
+        self.0[Self::index(category)] || self.0[4]
+    }
+}
+
+/// A saved FMU state: the model and the instance's own variables.
+#[derive(Debug, Clone)]
+pub struct SavedState<M> {
+    model: M,
+    state: State,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    initialized: bool,
+}
+
+/// Header of a serialized FMU state.
+const MAGIC: &[u8; 8] = b"FOREARM\0";
+/// Version of the serialized format; a blob of another version is rejected.
+const FORMAT_VERSION: u8 = 1;
+
+/// An instance of the FMU whose model is `M`.
+pub struct Instance<M: Model, S: Sink> {
+    name: String,
+    sink: S,
+    filter: Filter,
+    state: State,
+    model: M,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// The instance's time: the communication point the next doStep must start from.
+    time: f64,
+    /// Whether the model holds the initial state of the current parameters.
+    initialized: bool,
+}
+
+/// The variable's kind, for messages.
+fn kind_name(kind: &Kind) -> &'static str {
+    match kind {
+        Kind::Float64 { .. } => "Float64",
+        Kind::Enumeration { .. } => "Enumeration",
+    }
+}
+
+impl<M: Model, S: Sink> Instance<M, S> {
+    /// Checks the instantiation token and creates the instance; Err carries the message to
+    /// log through the importer's callback.
+    pub fn new(name: &str, token: &str, logging_on: bool, sink: S) -> Result<Self, (S, String)> {
+        let expected = M::description().instantiation_token;
+        if name.is_empty() {
+            return Err((
+                sink,
+                "fmi3InstantiateCoSimulation: instanceName is empty".into(),
+            ));
+        }
+        if token != expected {
+            return Err((
+                sink,
+                format!(
+                    "fmi3InstantiateCoSimulation: instantiationToken {token:?} is not this FMU's \
+                     {expected:?}: the modelDescription.xml does not belong to this binary"
+                ),
+            ));
+        }
+        let instance = Self {
+            name: name.to_owned(),
+            sink,
+            filter: Filter::new(logging_on),
+            state: State::Instantiated,
+            model: M::new(),
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            initialized: true,
+        };
+        instance.trace(format_args!(
+            "fmi3InstantiateCoSimulation: {name} instantiated"
+        ));
+        Ok(instance)
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    fn status_of(category: Category) -> Status {
+        match category {
+            Category::Events => Status::Ok,
+            Category::Warning => Status::Warning,
+            Category::Error => Status::Error,
+            Category::Fatal => Status::Fatal,
+        }
+    }
+
+    fn category_name(category: Category) -> &'static str {
+        LOG_CATEGORIES[Filter::index(category)].0
+    }
+
+    /// A line of the call trace (category logAll).
+    fn trace(&self, message: fmt::Arguments) {
+        if self.filter.0[4] {
+            self.sink
+                .emit(Status::Ok, "logAll", &format!("{}: {message}", self.name));
+        }
+    }
+
+    /// Reports an error: logged, and the instance goes to Terminated as the standard says.
+    pub fn error(&mut self, message: impl fmt::Display) -> Status {
+        self.log(Category::Error, &message.to_string());
+        if self.state != State::Broken {
+            self.state = State::Terminated;
+        }
+        Status::Error
+    }
+
+    /// Reports a fatal error: after it only fmi3FreeInstance is allowed.
+    pub fn fatal(&mut self, message: impl fmt::Display) -> Status {
+        self.log(Category::Fatal, &message.to_string());
+        self.state = State::Broken;
+        Status::Fatal
+    }
+
+    /// Fails unless the current state is in `allowed`.
+    pub fn check(&mut self, function: &str, allowed: u8) -> Result<(), Status> {
+        self.trace(format_args!("{function}"));
+        if self.state.bit() & allowed != 0 {
+            return Ok(());
+        }
+        let message = format!(
+            "{function}: illegal call sequence: not allowed in state {}",
+            self.state.name()
+        );
+        Err(if self.state == State::Broken {
+            self.log(Category::Fatal, &message);
+            Status::Fatal
+        } else if allowed == allowed::NONE {
+            self.error(format!(
+                "{function}: not provided by this co-simulation FMU"
+            ))
+        } else {
+            self.error(message)
+        })
+    }
+
+    /// fmi3SetDebugLogging; `categories` None or empty: all of them.
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        if categories.is_empty() {
+            self.filter = Filter([logging_on; LOG_CATEGORIES.len()]);
+            return Status::Ok;
+        }
+        for name in categories {
+            match LOG_CATEGORIES.iter().position(|(c, _)| c == name) {
+                Some(k) => self.filter.0[k] = logging_on,
+                None => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
+                    return self.error(format!(
+                        "fmi3SetDebugLogging: unknown log category {name:?}; the categories are {}",
+                        known.join(", ")
+                    ));
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        if let Err(status) = self.check("fmi3EnterInitializationMode", allowed::INSTANTIATED) {
+            return status;
+        }
+        if !start_time.is_finite() {
+            return self.error(format!(
+                "fmi3EnterInitializationMode: startTime = {start_time} is not finite"
+            ));
+        }
+        if let Some(stop) = stop_time
+            && (stop.is_nan() || stop < start_time)
+        {
+            return self.error(format!(
+                "fmi3EnterInitializationMode: stopTime = {stop} is before startTime = {start_time}"
+            ));
+        }
+        if let Some(tolerance) = tolerance {
+            // The FMU's own rtol and atol parameters govern its integrator.
+            self.trace(format_args!("tolerance {tolerance} noted; rtol/atol apply"));
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        self.initialized = false;
+        self.state = State::InitializationMode;
+        Status::Ok
+    }
+
+    /// Computes the initial state if a parameter changed since the last time.
+    fn ensure_initialized(&mut self, function: &str) -> Result<(), Status> {
+        if self.initialized {
+            return Ok(());
+        }
+        let buffer = Buffer::default();
+        let result = self.model.initialize(self.start_time, &buffer);
+        self.flush(buffer);
+        match result {
+            Ok(()) => {
+                self.initialized = true;
+                Ok(())
+            }
+            Err(message) => Err(self.error(format!("{function}: {message}"))),
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(status) = self.check("fmi3ExitInitializationMode", allowed::INITIALIZATION) {
+            return status;
+        }
+        self.initialized = false;
+        if let Err(status) = self.ensure_initialized("fmi3ExitInitializationMode") {
+            return status;
+        }
+        self.state = State::StepMode;
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        match self.check("fmi3Terminate", allowed::STEP) {
+            Ok(()) => {
+                self.state = State::Terminated;
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    }
+
+    pub fn reset(&mut self) -> Status {
+        if let Err(status) = self.check("fmi3Reset", allowed::SETTABLE) {
+            return status;
+        }
+        self.model = M::new();
+        self.state = State::Instantiated;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.initialized = true;
+        self.log(Category::Events, "reset to the start values");
+        Status::Ok
+    }
+
+    /// The variable `vr`, if it is of the kind `float` (Float64) or not (Enumeration).
+    fn variable(
+        &mut self,
+        function: &str,
+        vr: u32,
+        float: bool,
+    ) -> Result<&'static Variable, Status> {
+        let Some(v) = M::description().variable(vr) else {
+            return Err(self.error(format!("{function}: no variable has value reference {vr}")));
+        };
+        let is_float = matches!(v.kind, Kind::Float64 { .. });
+        if is_float != float {
+            return Err(self.error(format!(
+                "{function}: {} (value reference {vr}) is an {} variable",
+                v.name,
+                kind_name(&v.kind)
+            )));
+        }
+        Ok(v)
+    }
+
+    fn check_counts(
+        &mut self,
+        function: &str,
+        n_vrs: usize,
+        n_values: usize,
+    ) -> Result<(), Status> {
+        if n_vrs == n_values {
+            Ok(())
+        } else {
+            Err(self.error(format!(
+                "{function}: nValues = {n_values} but the {n_vrs} value references name {n_vrs} \
+                 scalar values"
+            )))
+        }
+    }
+
+    /// Whether `v` may be set in the current state (FMI 3.0, section 2.2.6).
+    fn settable(&mut self, function: &str, v: &Variable) -> Result<(), Status> {
+        let ok = match (v.causality, v.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => {
+                matches!(self.state, State::Instantiated | State::InitializationMode)
+            }
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let what = match v.causality {
+            Causality::Parameter => {
+                "a fixed parameter, settable before fmi3ExitInitializationMode only"
+            }
+            Causality::Independent => "the independent variable",
+            Causality::CalculatedParameter => "a calculated parameter",
+            Causality::Output => "an output",
+            Causality::Input => unreachable!("inputs are settable"),
+        };
+        Err(self.error(format!(
+            "{function}: {} cannot be set in state {}: it is {what}",
+            v.name,
+            self.state.name()
+        )))
+    }
+
+    fn before_get(&mut self, function: &str) -> Result<(), Status> {
+        self.check(function, allowed::GET)?;
+        if self.state == State::InitializationMode {
+            self.ensure_initialized(function)?;
+        }
+        Ok(())
+    }
+
+    pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
+        const F: &str = "fmi3GetFloat64";
+        if let Err(status) = self.before_get(F) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+            return status;
+        }
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            if let Err(status) = self.variable(F, vr, true) {
+                return status;
+            }
+            *value = self.model.float64(vr);
+        }
+        Status::Ok
+    }
+
+    pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Status {
+        const F: &str = "fmi3GetInt64";
+        if let Err(status) = self.before_get(F) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+            return status;
+        }
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            if let Err(status) = self.variable(F, vr, false) {
+                return status;
+            }
+            *value = self.model.int64(vr);
+        }
+        Status::Ok
+    }
+
+    /// fmi3SetFloat64: every value is checked before any is applied. Non-finite values and
+    /// parameters outside their range are errors; inputs outside theirs are clamped with a
+    /// warning.
+    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        const F: &str = "fmi3SetFloat64";
+        if let Err(status) = self.check(F, allowed::SET) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+            return status;
+        }
+        let mut accepted = Vec::with_capacity(vrs.len());
+        let mut status = Status::Ok;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = match self.variable(F, vr, true) {
+                Ok(v) => v,
+                Err(status) => return status,
+            };
+            if let Err(status) = self.settable(F, v) {
+                return status;
+            }
+            if !value.is_finite() {
+                return self.error(format!("{F}: {} = {value} is not finite", v.name));
+            }
+            let (min, max) = (
+                v.min().unwrap_or(f64::NEG_INFINITY),
+                v.max().unwrap_or(f64::INFINITY),
+            );
+            let mut value = value;
+            if !(min..=max).contains(&value) {
+                if v.causality != Causality::Input {
+                    return self.error(format!(
+                        "{F}: {} = {value} is outside its range [{min}, {max}]",
+                        v.name
+                    ));
+                }
+                let clamped = value.clamp(min, max);
+                self.log(
+                    Category::Warning,
+                    &format!(
+                        "{F}: {} = {value} is outside its range [{min}, {max}]: clamped to {clamped}",
+                        v.name
+                    ),
+                );
+                status = Status::Warning;
+                value = clamped;
+            }
+            accepted.push((vr, value, v.causality));
+        }
+        for (vr, value, causality) in accepted {
+            self.model.set_float64(vr, value);
+            if causality != Causality::Input {
+                self.initialized = false;
+            }
+        }
+        status
+    }
+
+    pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Status {
+        const F: &str = "fmi3SetInt64";
+        if let Err(status) = self.check(F, allowed::SET) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+            return status;
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = match self.variable(F, vr, false) {
+                Ok(v) => v,
+                Err(status) => return status,
+            };
+            if let Err(status) = self.settable(F, v) {
+                return status;
+            }
+            let Kind::Enumeration { declared_type, .. } = v.kind else {
+                unreachable!("checked above");
+            };
+            if declared_type.name_of(value).is_none() {
+                let items: Vec<String> = declared_type
+                    .items
+                    .iter()
+                    .enumerate()
+                    .map(|(k, (item, _))| format!("{} = {item}", k + 1))
+                    .collect();
+                return self.error(format!(
+                    "{F}: {} = {value} is not an item of {} ({})",
+                    v.name,
+                    declared_type.name,
+                    items.join(", ")
+                ));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model.set_int64(vr, value);
+        }
+        self.initialized = false;
+        Status::Ok
+    }
+
+    /// fmi3DoStep from `t` over `h`; returns the status and lastSuccessfulTime. An
+    /// integration failure is fmi3Discard with the model as it was before the call.
+    pub fn do_step(&mut self, t: f64, h: f64) -> (Status, f64) {
+        const F: &str = "fmi3DoStep";
+        if let Err(status) = self.check(F, allowed::STEP) {
+            return (status, self.time);
+        }
+        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+            let status = self.error(format!(
+                "{F}: currentCommunicationPoint = {t}, communicationStepSize = {h}: the step \
+                 must be finite and positive"
+            ));
+            return (status, self.time);
+        }
+        let tolerance = 1e-9 * self.time.abs().max(1.0);
+        if (t - self.time).abs() > tolerance {
+            let status = self.error(format!(
+                "{F}: currentCommunicationPoint = {t} s does not match the instance's time {} s",
+                self.time
+            ));
+            return (status, self.time);
+        }
+        let target = self.time + h;
+        if let Some(stop) = self.stop_time
+            && target > stop + 1e-9 * stop.abs().max(1.0)
+        {
+            let status = self.error(format!(
+                "{F}: the step to {target} s passes the stopTime {stop} s"
+            ));
+            return (status, self.time);
+        }
+        let before = self.model.clone();
+        let buffer = Buffer::default();
+        let result = self.model.step(target, &buffer);
+        self.flush(buffer);
+        match result {
+            Ok(()) => {
+                self.time = target;
+                (Status::Ok, target)
+            }
+            Err(failure) => {
+                self.model = before;
+                self.log(
+                    Category::Error,
+                    &format!(
+                        "{F}: the step from {t} s to {target} s was discarded: {}; the state stays \
+                         at {t} s",
+                        failure.0
+                    ),
+                );
+                (Status::Discard, self.time)
+            }
+        }
+    }
+
+    /// A copy of the current state for fmi3GetFMUState.
+    pub fn save(&mut self) -> Result<SavedState<M>, Status> {
+        self.check("fmi3GetFMUState", allowed::SETTABLE)?;
+        Ok(SavedState {
+            model: self.model.clone(),
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            initialized: self.initialized,
+        })
+    }
+
+    /// fmi3SetFMUState.
+    pub fn restore(&mut self, saved: &SavedState<M>) -> Status {
+        if let Err(status) = self.check("fmi3SetFMUState", allowed::SETTABLE) {
+            return status;
+        }
+        self.model = saved.model.clone();
+        self.state = saved.state;
+        self.time = saved.time;
+        self.start_time = saved.start_time;
+        self.stop_time = saved.stop_time;
+        self.initialized = saved.initialized;
+        Status::Ok
+    }
+
+    /// The serialized form of a saved state: header, payload, CRC-32.
+    pub fn serialize(&mut self, saved: &SavedState<M>) -> Result<Vec<u8>, Status> {
+        self.check("fmi3SerializeFMUState", allowed::SETTABLE)?;
+        let mut payload = Vec::new();
+        saved.model.encode(&mut payload);
+        let mut out = Vec::with_capacity(payload.len() + 128);
+        out.extend_from_slice(MAGIC);
+        let mut w = Writer(&mut out);
+        w.u8(FORMAT_VERSION)
+            .bytes(M::description().instantiation_token.as_bytes())
+            .u8(saved.state.code())
+            .u8(u8::from(saved.initialized))
+            .f64(saved.time)
+            .f64(saved.start_time)
+            .f64(saved.stop_time.unwrap_or(f64::NAN))
+            .bytes(&payload);
+        let checksum = crc32fast::hash(&out);
+        Writer(&mut out).u32(checksum);
+        Ok(out)
+    }
+
+    /// Reads a serialized state; a truncated, corrupted or foreign blob is an error.
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<SavedState<M>, Status> {
+        const F: &str = "fmi3DeserializeFMUState";
+        self.check(F, allowed::SETTABLE)?;
+        match Self::parse(bytes) {
+            Ok(saved) => Ok(saved),
+            Err(reason) => {
+                Err(self.error(format!("{F}: rejected {} bytes: {reason}", bytes.len())))
+            }
+        }
+    }
+
+    fn parse(bytes: &[u8]) -> Result<SavedState<M>, String> {
+        if bytes.len() < MAGIC.len() + 4 || &bytes[..MAGIC.len()] != MAGIC {
+            return Err("not a state of this project's FMUs (no header)".into());
+        }
+        let (body, tail) = bytes.split_at(bytes.len() - 4);
+        let stored = u32::from_le_bytes(tail.try_into().expect("4 bytes"));
+        if crc32fast::hash(body) != stored {
+            return Err("the checksum does not match: the data is corrupted".into());
+        }
+        let malformed = |e: crate::codec::Malformed| e.0.to_string();
+        let mut r = Reader::new(&body[MAGIC.len()..]);
+        let version = r.u8().map_err(malformed)?;
+        if version != FORMAT_VERSION {
+            return Err(format!(
+                "format version {version}, this FMU reads version {FORMAT_VERSION}"
+            ));
+        }
+        let token = r.bytes().map_err(malformed)?;
+        let expected = M::description().instantiation_token;
+        if token != expected.as_bytes() {
+            return Err(format!(
+                "it belongs to another FMU (instantiation token {:?}, expected {expected:?})",
+                String::from_utf8_lossy(token)
+            ));
+        }
+        let state = State::from_code(r.u8().map_err(malformed)?).ok_or("unknown FMI state")?;
+        let initialized = match r.u8().map_err(malformed)? {
+            0 => false,
+            1 => true,
+            _ => return Err("malformed flag".into()),
+        };
+        let time = r.f64().map_err(malformed)?;
+        let start_time = r.f64().map_err(malformed)?;
+        let stop = r.f64().map_err(malformed)?;
+        let model = M::decode(r.bytes().map_err(malformed)?)?;
+        r.finish().map_err(malformed)?;
+        Ok(SavedState {
+            model,
+            state,
+            time,
+            start_time,
+            stop_time: (!stop.is_nan()).then_some(stop),
+            initialized,
+        })
+    }
+}
+
+impl<M: Model, S: Sink> Instance<M, S> {
+    fn log(&self, category: Category, message: &str) {
+        if self.filter.enabled(category) {
+            let text = format!("{}: {message}", self.name);
+            self.sink.emit(
+                Self::status_of(category),
+                Self::category_name(category),
+                &text,
+            );
+        }
+    }
+}
+
+impl<M: Model, S: Sink> Instance<M, S> {
+    /// Logs what a model call reported.
+    fn flush(&self, buffer: Buffer) {
+        for (category, message) in buffer.0.into_inner() {
+            self.log(category, &message);
+        }
+    }
+}
+
+/// Collects a model's messages while the model is borrowed.
+#[derive(Default)]
+struct Buffer(RefCell<Vec<(Category, String)>>);
+
+impl Log for Buffer {
+    fn log(&self, category: Category, message: &str) {
+        self.0.borrow_mut().push((category, message.to_owned()));
+    }
+}

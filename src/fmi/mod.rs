@@ -1,0 +1,63 @@
+//! The FMI 3.0 co-simulation layer shared by the project's FMUs, after the Reference-FMUs:
+//! [`instance`] holds every fmi3 entry point's logic with the standard's allowed-state checks,
+//! [`export_fmi3`](crate::export_fmi3) exports the C symbols for one [`Model`], and each FMU is
+//! a variable table ([`description`]) plus a [`Model`] that maps it onto the core.
+
+pub mod description;
+pub mod export;
+pub mod instance;
+pub mod plant;
+pub mod units;
+
+use description::Description;
+
+/// Where a message goes: the log categories of [`description::LOG_CATEGORIES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Events,
+    Warning,
+    Error,
+    Fatal,
+}
+
+/// Messages a model hands to the instance's logger.
+pub trait Log {
+    fn log(&self, category: Category, message: &str);
+}
+
+/// Why a communication step failed; the model is back in its state before the step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepFailure(pub String);
+
+/// An FMU's model behind the shared layer. The layer has already checked every value
+/// reference, type, range and state before it calls a setter.
+pub trait Model: Clone {
+    /// The variable table and the rest of the model description.
+    fn description() -> &'static Description;
+
+    /// A model with every variable at its start value.
+    fn new() -> Self;
+
+    /// The value of a Float64 variable.
+    fn float64(&self, vr: u32) -> f64;
+
+    fn set_float64(&mut self, vr: u32, value: f64);
+
+    /// The value of an Enumeration variable (accessed as Int64).
+    fn int64(&self, vr: u32) -> i64;
+
+    fn set_int64(&mut self, vr: u32, value: i64);
+
+    /// Computes the initial state from the parameters at `start_time`; the error names the
+    /// offending parameter or the reason.
+    fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String>;
+
+    /// Advances the model to `t_end`. On failure the caller restores the model it had.
+    fn step(&mut self, t_end: f64, log: &dyn Log) -> Result<(), StepFailure>;
+
+    /// The model's whole state as bytes, for fmi3SerializeFMUState.
+    fn encode(&self, out: &mut Vec<u8>);
+
+    /// Reads what [`Model::encode`] wrote; the error says what is wrong.
+    fn decode(bytes: &[u8]) -> Result<Self, String>;
+}

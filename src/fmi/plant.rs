@@ -1,0 +1,1235 @@
+//! The plant FMU `forearm_plant`: its variable table and the mapping onto [`AnyPlant`].
+//!
+//! Value references are published: never renumber one, only add new ones.
+
+use super::description::{
+    Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable,
+};
+use super::units as q;
+use super::{Category, Log, Model, StepFailure};
+use crate::codec::{Reader, Writer};
+use crate::formulation::{FormulationKind, Inputs, PhysicalState, slack_bit};
+use crate::operating_point::operating_point;
+use crate::params::{HandInertia, ModelOptions, MuscleParams, Params, PassiveForceUnits};
+use crate::plant::{AnyPlant, Outputs, Tolerances};
+use crate::sensors::SIGNAL_DESCRIPTIONS;
+use crate::{Muscle, tendon};
+
+pub const FORMULATION: Enumeration = Enumeration {
+    name: "Formulation",
+    description: "State formulation of Chapter V",
+    items: &[
+        ("full", "10 states: θ, θ̇, Ft, lm, l̇m, a (5.3)"),
+        ("length_velocity", "8 states: θ, θ̇, lm, l̇m, a (5.11)"),
+        (
+            "force_velocity",
+            "8 states: θ, θ̇, Ft, l̇m, a (5.15), the thesis's choice",
+        ),
+    ],
+};
+
+pub const PASSIVE_FORCE_UNITS: Enumeration = Enumeration {
+    name: "PassiveForceUnits",
+    description: "Scale of the parallel elastic force Fpe (3.25)",
+    items: &[
+        ("newtons", "Fpe in N, as the thesis's code adds it"),
+        (
+            "max_isometric_force",
+            "Fpe as a fraction of Fo, as the thesis's text reads",
+        ),
+    ],
+};
+
+pub const HAND_INERTIA: Enumeration = Enumeration {
+    name: "HandInertia",
+    description: "Whether the hand mass adds to the moment of inertia",
+    items: &[
+        ("ignored", "gravity moment only, as (4.15)"),
+        (
+            "point_mass",
+            "also Mw l² in J (a deviation from the thesis)",
+        ),
+    ],
+};
+
+pub const INITIALIZATION: Enumeration = Enumeration {
+    name: "Initialization",
+    description: "How the initial state is chosen",
+    items: &[
+        (
+            "equilibrium",
+            "held still at initial.elbow.angle by the biceps alone: the operating point (6.29); \
+             holding.u1 gives the excitation that holds it",
+        ),
+        (
+            "rest_slack",
+            "at rest at initial.elbow.angle, tendons at slack length, no activation (Chapter V)",
+        ),
+        (
+            "explicit",
+            "from the initial.* values of the formulation's states (the others follow from them)",
+        ),
+    ],
+};
+
+// Value references.
+pub const TIME: u32 = 0;
+pub const U1: u32 = 1;
+pub const U2: u32 = 2;
+pub const EXTERNAL_MOMENT: u32 = 3;
+/// y1 … y8 are 11 … 18.
+pub const Y1: u32 = 11;
+pub const ANGLE: u32 = 21;
+pub const VELOCITY: u32 = 22;
+/// Per-muscle outputs: biceps at the constant, triceps at the constant + 1.
+pub const ACTIVATION: u32 = 23;
+pub const TENDON_FORCE: u32 = 25;
+pub const FIBER_LENGTH: u32 = 27;
+pub const FIBER_VELOCITY: u32 = 29;
+pub const TENDON_STRAIN: u32 = 31;
+pub const FOREARM_MASS: u32 = 100;
+pub const FOREARM_LENGTH: u32 = 101;
+pub const COM_FROM_DISTAL: u32 = 102;
+pub const FOREARM_INERTIA: u32 = 103;
+pub const GRAVITY: u32 = 104;
+pub const HAND_MASS: u32 = 105;
+/// Muscle parameters: biceps at 110 + field, triceps at 120 + field, fields in the order of
+/// [`MuscleField`].
+pub const BICEPS_PARAMETERS: u32 = 110;
+pub const TRICEPS_PARAMETERS: u32 = 120;
+pub const FORMULATION_VR: u32 = 200;
+pub const PASSIVE_FORCE_UNITS_VR: u32 = 201;
+pub const HAND_INERTIA_VR: u32 = 202;
+pub const RTOL: u32 = 210;
+pub const ATOL: u32 = 211;
+pub const INITIALIZATION_VR: u32 = 300;
+/// initial.elbow.angle … initial.triceps.activation: 310 … 319, in the order of
+/// [`PhysicalState`]'s fields.
+pub const INITIAL: u32 = 310;
+pub const HOLDING_U1: u32 = 400;
+pub const HOLDING_U2: u32 = 401;
+
+#[allow(clippy::too_many_arguments)]
+const fn float(
+    name: &'static str,
+    value_reference: u32,
+    description: &'static str,
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+    quantity: &'static Quantity,
+    start: Option<f64>,
+    bounds: (Option<f64>, Option<f64>),
+) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality,
+        variability,
+        initial,
+        kind: Kind::Float64 {
+            quantity,
+            start,
+            min: bounds.0,
+            max: bounds.1,
+        },
+    }
+}
+
+const fn parameter(
+    name: &'static str,
+    value_reference: u32,
+    description: &'static str,
+    quantity: &'static Quantity,
+    start: f64,
+    min: f64,
+    max: f64,
+) -> Variable {
+    float(
+        name,
+        value_reference,
+        description,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        quantity,
+        Some(start),
+        (Some(min), Some(max)),
+    )
+}
+
+const fn output(
+    name: &'static str,
+    value_reference: u32,
+    description: &'static str,
+    quantity: &'static Quantity,
+    bounds: (Option<f64>, Option<f64>),
+) -> Variable {
+    float(
+        name,
+        value_reference,
+        description,
+        Causality::Output,
+        Variability::Continuous,
+        Some(Initial::Calculated),
+        quantity,
+        None,
+        bounds,
+    )
+}
+
+const fn choice(
+    name: &'static str,
+    value_reference: u32,
+    description: &'static str,
+    declared_type: &'static Enumeration,
+    start: i64,
+) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Enumeration {
+            declared_type,
+            start,
+        },
+    }
+}
+
+const UNBOUNDED: (Option<f64>, Option<f64>) = (None, None);
+const UNIT_INTERVAL: (Option<f64>, Option<f64>) = (Some(0.0), Some(1.0));
+
+/// Start values of the explicit initial state: the Chapter V rest state at θ = 0
+/// (checked against the core in a test).
+const REST_FIBER_LENGTH: [f64; 2] = [0.1248828696, 0.11052771418499999];
+
+macro_rules! muscle_parameters {
+    ($prefix:literal, $base:expr, $defaults:expr, $group:literal) => {
+        [
+            parameter(
+                concat!($prefix, ".muscle_mass"),
+                $base,
+                concat!("Muscle mass Mm of the ", $group),
+                &q::MASS,
+                $defaults.muscle_mass,
+                0.0,
+                10.0,
+            ),
+            parameter(
+                concat!($prefix, ".optimal_length"),
+                $base + 1,
+                concat!("Optimal fibre length lo of the ", $group),
+                &q::LENGTH,
+                $defaults.optimal_length,
+                0.0,
+                1.0,
+            ),
+            parameter(
+                concat!($prefix, ".tendon_slack_length"),
+                $base + 2,
+                concat!("Tendon slack length lts of the ", $group),
+                &q::LENGTH,
+                $defaults.tendon_slack_length,
+                0.0,
+                1.0,
+            ),
+            parameter(
+                concat!($prefix, ".max_velocity"),
+                $base + 3,
+                concat!("Maximal shortening velocity vmax of the ", $group),
+                &q::VELOCITY,
+                $defaults.max_velocity,
+                0.0,
+                100.0,
+            ),
+            parameter(
+                concat!($prefix, ".damping"),
+                $base + 4,
+                concat!("Passive fibre viscosity Bm of the ", $group),
+                &q::DAMPING,
+                $defaults.damping,
+                0.0,
+                1e5,
+            ),
+            parameter(
+                concat!($prefix, ".max_isometric_force"),
+                $base + 5,
+                concat!("Maximal isometric force Fo of the ", $group),
+                &q::FORCE,
+                $defaults.max_isometric_force,
+                0.0,
+                1e5,
+            ),
+            parameter(
+                concat!($prefix, ".activation_time_constant"),
+                $base + 6,
+                concat!("Activation time constant τ of the ", $group, " (3.3)"),
+                &q::TIME,
+                $defaults.activation_time_constant,
+                0.0,
+                10.0,
+            ),
+            parameter(
+                concat!($prefix, ".activation_ratio"),
+                $base + 7,
+                concat!(
+                    "Ratio β of activation to deactivation time constant of the ",
+                    $group
+                ),
+                &q::DIMENSIONLESS,
+                $defaults.activation_ratio,
+                0.0,
+                1.0,
+            ),
+        ]
+    };
+}
+
+const BICEPS: MuscleParams = MuscleParams::BICEPS;
+const TRICEPS: MuscleParams = MuscleParams::TRICEPS;
+const BICEPS_TABLE: [Variable; 8] = muscle_parameters!(
+    "biceps",
+    BICEPS_PARAMETERS,
+    BICEPS,
+    "biceps group (flexors)"
+);
+const TRICEPS_TABLE: [Variable; 8] =
+    muscle_parameters!("triceps", TRICEPS_PARAMETERS, TRICEPS, "triceps (extensor)");
+
+const fn signal(k: usize) -> Variable {
+    const NAMES: [&str; 8] = ["y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8"];
+    output(
+        NAMES[k],
+        Y1 + k as u32,
+        SIGNAL_DESCRIPTIONS[k],
+        &q::DIMENSIONLESS,
+        UNBOUNDED,
+    )
+}
+
+const fn initial(
+    name: &'static str,
+    k: u32,
+    description: &'static str,
+    quantity: &'static Quantity,
+    start: f64,
+    bounds: (f64, f64),
+) -> Variable {
+    parameter(
+        name,
+        INITIAL + k,
+        description,
+        quantity,
+        start,
+        bounds.0,
+        bounds.1,
+    )
+}
+
+/// Every variable of the plant, in value-reference order.
+pub static VARIABLES: [Variable; 64] = [
+    float(
+        "time",
+        TIME,
+        "Simulation time",
+        Causality::Independent,
+        Variability::Continuous,
+        None,
+        &q::TIME,
+        None,
+        UNBOUNDED,
+    ),
+    float(
+        "u1",
+        U1,
+        "Neural excitation of the biceps group u1, in [0, 1] (a value outside is clamped with a warning)",
+        Causality::Input,
+        Variability::Continuous,
+        None,
+        &q::DIMENSIONLESS,
+        Some(0.0),
+        UNIT_INTERVAL,
+    ),
+    float(
+        "u2",
+        U2,
+        "Neural excitation of the triceps u2, in [0, 1] (a value outside is clamped with a warning)",
+        Causality::Input,
+        Variability::Continuous,
+        None,
+        &q::DIMENSIONLESS,
+        Some(0.0),
+        UNIT_INTERVAL,
+    ),
+    float(
+        "external_moment",
+        EXTERNAL_MOMENT,
+        "Moment applied about the elbow by another model, positive in +θ (extension)",
+        Causality::Input,
+        Variability::Continuous,
+        None,
+        &q::TORQUE,
+        Some(0.0),
+        UNBOUNDED,
+    ),
+    signal(0),
+    signal(1),
+    signal(2),
+    signal(3),
+    signal(4),
+    signal(5),
+    signal(6),
+    signal(7),
+    output(
+        "elbow.angle",
+        ANGLE,
+        "Forearm angle θ: 0 horizontal, π/2 hanging (full extension), negative above horizontal",
+        &q::ANGLE,
+        UNBOUNDED,
+    ),
+    output(
+        "elbow.velocity",
+        VELOCITY,
+        "Forearm angular velocity θ̇",
+        &q::ANGULAR_VELOCITY,
+        UNBOUNDED,
+    ),
+    output(
+        "biceps.activation",
+        ACTIVATION,
+        "Activation a1 of the biceps group (3.3)",
+        &q::DIMENSIONLESS,
+        UNIT_INTERVAL,
+    ),
+    output(
+        "triceps.activation",
+        ACTIVATION + 1,
+        "Activation a2 of the triceps (3.3)",
+        &q::DIMENSIONLESS,
+        UNIT_INTERVAL,
+    ),
+    output(
+        "biceps.tendon_force",
+        TENDON_FORCE,
+        "Tendon force Ft1 of the biceps group (3.14)",
+        &q::FORCE,
+        UNBOUNDED,
+    ),
+    output(
+        "triceps.tendon_force",
+        TENDON_FORCE + 1,
+        "Tendon force Ft2 of the triceps (3.14)",
+        &q::FORCE,
+        UNBOUNDED,
+    ),
+    output(
+        "biceps.fiber_length",
+        FIBER_LENGTH,
+        "Fibre length lm1 = ltm1(θ) − lt1 of the biceps group",
+        &q::LENGTH,
+        UNBOUNDED,
+    ),
+    output(
+        "triceps.fiber_length",
+        FIBER_LENGTH + 1,
+        "Fibre length lm2 = ltm2(θ) − lt2 of the triceps",
+        &q::LENGTH,
+        UNBOUNDED,
+    ),
+    output(
+        "biceps.fiber_velocity",
+        FIBER_VELOCITY,
+        "Fibre velocity l̇m1 of the biceps group, negative when shortening (3.26)",
+        &q::VELOCITY,
+        UNBOUNDED,
+    ),
+    output(
+        "triceps.fiber_velocity",
+        FIBER_VELOCITY + 1,
+        "Fibre velocity l̇m2 of the triceps, negative when shortening (3.26)",
+        &q::VELOCITY,
+        UNBOUNDED,
+    ),
+    output(
+        "biceps.tendon_strain",
+        TENDON_STRAIN,
+        "Tendon strain εt1 = (lt1 − lts1)/lts1 of the biceps group; 0.1 is the rupture limit",
+        &q::DIMENSIONLESS,
+        UNBOUNDED,
+    ),
+    output(
+        "triceps.tendon_strain",
+        TENDON_STRAIN + 1,
+        "Tendon strain εt2 = (lt2 − lts2)/lts2 of the triceps; 0.1 is the rupture limit",
+        &q::DIMENSIONLESS,
+        UNBOUNDED,
+    ),
+    parameter(
+        "forearm.mass",
+        FOREARM_MASS,
+        "Forearm mass m (Table 5.1)",
+        &q::MASS,
+        1.43,
+        0.0,
+        50.0,
+    ),
+    parameter(
+        "forearm.length",
+        FOREARM_LENGTH,
+        "Forearm length l, elbow to hand (Table 5.1)",
+        &q::LENGTH,
+        0.333,
+        0.0,
+        2.0,
+    ),
+    parameter(
+        "forearm.com_from_distal",
+        COM_FROM_DISTAL,
+        "Distance c of the forearm's centre of mass from its distal end (Table 5.1)",
+        &q::LENGTH,
+        0.165,
+        0.0,
+        2.0,
+    ),
+    parameter(
+        "forearm.inertia",
+        FOREARM_INERTIA,
+        "Moment of inertia I of the forearm about its centre of mass (Table 5.1)",
+        &q::MOMENT_OF_INERTIA,
+        0.0575,
+        0.0,
+        10.0,
+    ),
+    parameter(
+        "gravity",
+        GRAVITY,
+        "Gravitational acceleration g",
+        &q::ACCELERATION,
+        9.81,
+        0.0,
+        100.0,
+    ),
+    parameter(
+        "hand_mass",
+        HAND_MASS,
+        "Mass Mw held in the hand (5 kg in Chapter V)",
+        &q::MASS,
+        0.0,
+        0.0,
+        500.0,
+    ),
+    BICEPS_TABLE[0],
+    BICEPS_TABLE[1],
+    BICEPS_TABLE[2],
+    BICEPS_TABLE[3],
+    BICEPS_TABLE[4],
+    BICEPS_TABLE[5],
+    BICEPS_TABLE[6],
+    BICEPS_TABLE[7],
+    TRICEPS_TABLE[0],
+    TRICEPS_TABLE[1],
+    TRICEPS_TABLE[2],
+    TRICEPS_TABLE[3],
+    TRICEPS_TABLE[4],
+    TRICEPS_TABLE[5],
+    TRICEPS_TABLE[6],
+    TRICEPS_TABLE[7],
+    choice(
+        "formulation",
+        FORMULATION_VR,
+        "State formulation",
+        &FORMULATION,
+        3,
+    ),
+    choice(
+        "passive_force_units",
+        PASSIVE_FORCE_UNITS_VR,
+        "Reading of the parallel elastic force",
+        &PASSIVE_FORCE_UNITS,
+        1,
+    ),
+    choice(
+        "hand_inertia",
+        HAND_INERTIA_VR,
+        "Whether the hand mass adds inertia",
+        &HAND_INERTIA,
+        1,
+    ),
+    parameter(
+        "rtol",
+        RTOL,
+        "Relative tolerance of the internal Dormand–Prince 5(4) integrator",
+        &q::DIMENSIONLESS,
+        1e-6,
+        1e-13,
+        0.1,
+    ),
+    parameter(
+        "atol",
+        ATOL,
+        "Absolute tolerance, relative to each state's nominal size (1 rad, 1 rad/s, Fo, lo, vmax, 1)",
+        &q::DIMENSIONLESS,
+        1e-8,
+        1e-15,
+        0.1,
+    ),
+    choice(
+        "initialization",
+        INITIALIZATION_VR,
+        "How the initial state is chosen",
+        &INITIALIZATION,
+        1,
+    ),
+    initial(
+        "initial.elbow.angle",
+        0,
+        "Initial forearm angle θ0 (every initialization)",
+        &q::ANGLE,
+        0.0,
+        (-std::f64::consts::PI, std::f64::consts::PI),
+    ),
+    initial(
+        "initial.elbow.velocity",
+        1,
+        "Initial angular velocity (explicit)",
+        &q::ANGULAR_VELOCITY,
+        0.0,
+        (-1e3, 1e3),
+    ),
+    initial(
+        "initial.biceps.tendon_force",
+        2,
+        "Initial biceps tendon force (explicit; full and force_velocity)",
+        &q::FORCE,
+        0.0,
+        (0.0, 1e5),
+    ),
+    initial(
+        "initial.triceps.tendon_force",
+        3,
+        "Initial triceps tendon force (explicit; full and force_velocity)",
+        &q::FORCE,
+        0.0,
+        (0.0, 1e5),
+    ),
+    initial(
+        "initial.biceps.fiber_length",
+        4,
+        "Initial biceps fibre length (explicit; full and length_velocity)",
+        &q::LENGTH,
+        REST_FIBER_LENGTH[0],
+        (0.0, 1.0),
+    ),
+    initial(
+        "initial.triceps.fiber_length",
+        5,
+        "Initial triceps fibre length (explicit; full and length_velocity)",
+        &q::LENGTH,
+        REST_FIBER_LENGTH[1],
+        (0.0, 1.0),
+    ),
+    initial(
+        "initial.biceps.fiber_velocity",
+        6,
+        "Initial biceps fibre velocity (explicit)",
+        &q::VELOCITY,
+        0.0,
+        (-1e3, 1e3),
+    ),
+    initial(
+        "initial.triceps.fiber_velocity",
+        7,
+        "Initial triceps fibre velocity (explicit)",
+        &q::VELOCITY,
+        0.0,
+        (-1e3, 1e3),
+    ),
+    initial(
+        "initial.biceps.activation",
+        8,
+        "Initial biceps activation (explicit)",
+        &q::DIMENSIONLESS,
+        0.0,
+        (0.0, 1.0),
+    ),
+    initial(
+        "initial.triceps.activation",
+        9,
+        "Initial triceps activation (explicit)",
+        &q::DIMENSIONLESS,
+        0.0,
+        (0.0, 1.0),
+    ),
+    float(
+        "holding.u1",
+        HOLDING_U1,
+        "Biceps excitation that holds the initial equilibrium (initialization = equilibrium; else 0)",
+        Causality::CalculatedParameter,
+        Variability::Fixed,
+        Some(Initial::Calculated),
+        &q::DIMENSIONLESS,
+        None,
+        UNIT_INTERVAL,
+    ),
+    float(
+        "holding.u2",
+        HOLDING_U2,
+        "Triceps excitation that holds the initial equilibrium (always 0: the biceps holds it)",
+        Causality::CalculatedParameter,
+        Variability::Fixed,
+        Some(Initial::Calculated),
+        &q::DIMENSIONLESS,
+        None,
+        UNIT_INTERVAL,
+    ),
+];
+
+// Structural dependencies of the initial values (InitialUnknown).
+const ANGLE_DEPENDENCIES: &[u32] = &[INITIALIZATION_VR, INITIAL];
+const VELOCITY_DEPENDENCIES: &[u32] = &[INITIALIZATION_VR, INITIAL + 1];
+const FIBER_VELOCITY_DEPENDENCIES: &[u32] = &[INITIALIZATION_VR, INITIAL + 6, INITIAL + 7];
+/// Tendon forces, fibre lengths, strains and activations: the static balance (6.29) or the
+/// explicit values, converted through the tendon law.
+const BALANCE_DEPENDENCIES: &[u32] = &[
+    FOREARM_MASS,
+    FOREARM_LENGTH,
+    COM_FROM_DISTAL,
+    GRAVITY,
+    HAND_MASS,
+    BICEPS_PARAMETERS + 1,
+    BICEPS_PARAMETERS + 2,
+    BICEPS_PARAMETERS + 5,
+    TRICEPS_PARAMETERS + 1,
+    TRICEPS_PARAMETERS + 2,
+    TRICEPS_PARAMETERS + 5,
+    FORMULATION_VR,
+    PASSIVE_FORCE_UNITS_VR,
+    INITIALIZATION_VR,
+    INITIAL,
+    INITIAL + 2,
+    INITIAL + 3,
+    INITIAL + 4,
+    INITIAL + 5,
+    INITIAL + 8,
+    INITIAL + 9,
+];
+/// The spindle signals see the angle, the tendon forces and the fibre velocities.
+const SPINDLE_DEPENDENCIES: &[u32] = &[
+    FOREARM_MASS,
+    FOREARM_LENGTH,
+    COM_FROM_DISTAL,
+    GRAVITY,
+    HAND_MASS,
+    BICEPS_PARAMETERS + 1,
+    BICEPS_PARAMETERS + 2,
+    BICEPS_PARAMETERS + 5,
+    TRICEPS_PARAMETERS + 1,
+    TRICEPS_PARAMETERS + 2,
+    TRICEPS_PARAMETERS + 5,
+    FORMULATION_VR,
+    PASSIVE_FORCE_UNITS_VR,
+    INITIALIZATION_VR,
+    INITIAL,
+    INITIAL + 2,
+    INITIAL + 3,
+    INITIAL + 4,
+    INITIAL + 5,
+    INITIAL + 6,
+    INITIAL + 7,
+    INITIAL + 8,
+    INITIAL + 9,
+];
+/// The holding excitation also depends on the activation ratio β (3.3).
+const HOLDING_DEPENDENCIES: &[u32] = &[
+    FOREARM_MASS,
+    FOREARM_LENGTH,
+    COM_FROM_DISTAL,
+    GRAVITY,
+    HAND_MASS,
+    BICEPS_PARAMETERS + 1,
+    BICEPS_PARAMETERS + 2,
+    BICEPS_PARAMETERS + 5,
+    BICEPS_PARAMETERS + 7,
+    TRICEPS_PARAMETERS + 1,
+    TRICEPS_PARAMETERS + 2,
+    TRICEPS_PARAMETERS + 5,
+    PASSIVE_FORCE_UNITS_VR,
+    INITIALIZATION_VR,
+    INITIAL,
+];
+
+const NO_DEPENDENCIES: &[u32] = &[];
+
+/// Outputs: none depends directly on an input (inputs act through the dynamics).
+const OUTPUTS: [(u32, &[u32]); 20] = {
+    let mut outputs = [(0, NO_DEPENDENCIES); 20];
+    let mut k = 0;
+    while k < 8 {
+        outputs[k].0 = Y1 + k as u32;
+        k += 1;
+    }
+    while k < 20 {
+        outputs[k].0 = ANGLE + (k - 8) as u32;
+        k += 1;
+    }
+    outputs
+};
+
+const INITIAL_UNKNOWNS: [(u32, &[u32]); 22] = [
+    (Y1, ANGLE_DEPENDENCIES),
+    (Y1 + 1, VELOCITY_DEPENDENCIES),
+    (Y1 + 2, BALANCE_DEPENDENCIES),
+    (Y1 + 3, BALANCE_DEPENDENCIES),
+    (Y1 + 4, SPINDLE_DEPENDENCIES),
+    (Y1 + 5, SPINDLE_DEPENDENCIES),
+    (Y1 + 6, BALANCE_DEPENDENCIES),
+    (Y1 + 7, BALANCE_DEPENDENCIES),
+    (ANGLE, ANGLE_DEPENDENCIES),
+    (VELOCITY, VELOCITY_DEPENDENCIES),
+    (ACTIVATION, BALANCE_DEPENDENCIES),
+    (ACTIVATION + 1, BALANCE_DEPENDENCIES),
+    (TENDON_FORCE, BALANCE_DEPENDENCIES),
+    (TENDON_FORCE + 1, BALANCE_DEPENDENCIES),
+    (FIBER_LENGTH, BALANCE_DEPENDENCIES),
+    (FIBER_LENGTH + 1, BALANCE_DEPENDENCIES),
+    (FIBER_VELOCITY, FIBER_VELOCITY_DEPENDENCIES),
+    (FIBER_VELOCITY + 1, FIBER_VELOCITY_DEPENDENCIES),
+    (TENDON_STRAIN, BALANCE_DEPENDENCIES),
+    (TENDON_STRAIN + 1, BALANCE_DEPENDENCIES),
+    (HOLDING_U1, HOLDING_DEPENDENCIES),
+    (HOLDING_U2, NO_DEPENDENCIES),
+];
+
+pub static DESCRIPTION: Description = Description {
+    model_name: "Forearm plant",
+    model_identifier: "forearm_plant",
+    instantiation_token: "{5a3f2c1e-7b4d-4e8a-9c2f-3d1b6e8f0a71}",
+    description: "Human forearm about the elbow driven by lumped biceps and triceps Hill-type \
+                  musculotendon actuators with compliant tendons, muscle mass and activation \
+                  dynamics; outputs the proprioceptor signals y = C x",
+    version: env!("CARGO_PKG_VERSION"),
+    variables: &VARIABLES,
+    enumerations: &[
+        &FORMULATION,
+        &PASSIVE_FORCE_UNITS,
+        &HAND_INERTIA,
+        &INITIALIZATION,
+    ],
+    outputs: &OUTPUTS,
+    initial_unknowns: &INITIAL_UNKNOWNS,
+    default_experiment: (0.0, 3.0, 0.001),
+};
+
+/// The plant model behind the FMU.
+#[derive(Debug, Clone)]
+pub struct PlantModel {
+    /// The value of every Float64 parameter and input, by position in [`VARIABLES`]
+    /// (outputs' entries are unused).
+    values: [f64; VARIABLES.len()],
+    /// The enumeration parameters, in the order of [`CHOICES`].
+    choices: [i64; CHOICES.len()],
+    holding: [f64; 2],
+    plant: AnyPlant,
+    outputs: Outputs,
+}
+
+/// The enumeration parameters.
+const CHOICES: [u32; 4] = [
+    FORMULATION_VR,
+    PASSIVE_FORCE_UNITS_VR,
+    HAND_INERTIA_VR,
+    INITIALIZATION_VR,
+];
+
+/// The position of `vr` in [`VARIABLES`].
+fn position(vr: u32) -> Option<usize> {
+    VARIABLES
+        .binary_search_by_key(&vr, |v| v.value_reference)
+        .ok()
+}
+
+impl PlantModel {
+    fn value(&self, vr: u32) -> f64 {
+        position(vr).map_or(f64::NAN, |k| self.values[k])
+    }
+
+    fn choice(&self, vr: u32) -> i64 {
+        CHOICES
+            .iter()
+            .position(|&c| c == vr)
+            .map_or(0, |k| self.choices[k])
+    }
+
+    fn muscle(&self, base: u32) -> MuscleParams {
+        let v = |field| self.value(base + field);
+        MuscleParams {
+            muscle_mass: v(0),
+            optimal_length: v(1),
+            tendon_slack_length: v(2),
+            max_velocity: v(3),
+            damping: v(4),
+            max_isometric_force: v(5),
+            activation_time_constant: v(6),
+            activation_ratio: v(7),
+        }
+    }
+
+    /// The core's parameters from the FMU's values.
+    pub fn params(&self) -> Params {
+        Params {
+            forearm_mass: self.value(FOREARM_MASS),
+            forearm_length: self.value(FOREARM_LENGTH),
+            com_from_distal: self.value(COM_FROM_DISTAL),
+            forearm_inertia: self.value(FOREARM_INERTIA),
+            gravity: self.value(GRAVITY),
+            hand_mass: self.value(HAND_MASS),
+            biceps: self.muscle(BICEPS_PARAMETERS),
+            triceps: self.muscle(TRICEPS_PARAMETERS),
+            options: ModelOptions {
+                passive_force_units: match self.choice(PASSIVE_FORCE_UNITS_VR) {
+                    2 => PassiveForceUnits::MaxIsometricForce,
+                    _ => PassiveForceUnits::Newtons,
+                },
+                hand_inertia: match self.choice(HAND_INERTIA_VR) {
+                    2 => HandInertia::PointMass,
+                    _ => HandInertia::Ignored,
+                },
+            },
+        }
+    }
+
+    fn formulation(&self) -> FormulationKind {
+        match self.choice(FORMULATION_VR) {
+            1 => FormulationKind::Full,
+            2 => FormulationKind::LengthVelocity,
+            _ => FormulationKind::ForceVelocity,
+        }
+    }
+
+    fn tolerances(&self) -> Tolerances {
+        Tolerances {
+            rtol: self.value(RTOL),
+            atol: self.value(ATOL),
+            ..Tolerances::default()
+        }
+    }
+
+    fn inputs(&self) -> Inputs {
+        Inputs {
+            excitation: [self.value(U1), self.value(U2)],
+            external_moment: self.value(EXTERNAL_MOMENT),
+        }
+    }
+
+    /// The initial.* values.
+    fn initial_values(&self) -> PhysicalState {
+        let v = |k| self.value(INITIAL + k);
+        PhysicalState {
+            angle: v(0),
+            velocity: v(1),
+            tendon_force: [v(2), v(3)],
+            fiber_length: [v(4), v(5)],
+            fiber_velocity: [v(6), v(7)],
+            activation: [v(8), v(9)],
+        }
+    }
+
+    /// The initial physical state the parameters call for, and its holding excitation.
+    fn initial_state(&self, p: &Params) -> Result<(PhysicalState, [f64; 2]), String> {
+        let s = self.initial_values();
+        match self.choice(INITIALIZATION_VR) {
+            1 => {
+                let op = operating_point(p, s.angle).map_err(|e| e.to_string())?;
+                Ok((op.state, op.excitation))
+            }
+            2 => Ok((PhysicalState::at_rest_slack(p, s.angle), [0.0; 2])),
+            _ => {
+                // The formulation's own states are taken; the others follow from them.
+                let state = match self.formulation() {
+                    FormulationKind::Full => s,
+                    FormulationKind::ForceVelocity => PhysicalState::from_tendon_forces(
+                        p,
+                        s.angle,
+                        s.velocity,
+                        s.tendon_force,
+                        s.fiber_velocity,
+                        s.activation,
+                    ),
+                    FormulationKind::LengthVelocity => PhysicalState {
+                        tendon_force: Muscle::ALL.map(|m| {
+                            let mp = p.muscle(m);
+                            let strain = tendon::strain(s.tendon_length(m), mp.tendon_slack_length);
+                            tendon::force(strain, mp.max_isometric_force)
+                        }),
+                        ..s
+                    },
+                };
+                Ok((state, [0.0; 2]))
+            }
+        }
+    }
+
+    fn output(&self, vr: u32) -> f64 {
+        let o = &self.outputs;
+        let s = &o.state;
+        match vr {
+            11..=18 => o.signals[(vr - Y1) as usize],
+            ANGLE => s.angle,
+            VELOCITY => s.velocity,
+            23 | 24 => s.activation[(vr - ACTIVATION) as usize],
+            25 | 26 => s.tendon_force[(vr - TENDON_FORCE) as usize],
+            27 | 28 => s.fiber_length[(vr - FIBER_LENGTH) as usize],
+            29 | 30 => s.fiber_velocity[(vr - FIBER_VELOCITY) as usize],
+            31 | 32 => o.tendon_strain[(vr - TENDON_STRAIN) as usize],
+            _ => f64::NAN,
+        }
+    }
+}
+
+impl Model for PlantModel {
+    fn description() -> &'static Description {
+        &DESCRIPTION
+    }
+
+    fn new() -> Self {
+        let values = VARIABLES.map(|v| match v.kind {
+            Kind::Float64 { start, .. } => start.unwrap_or(0.0),
+            Kind::Enumeration { .. } => 0.0,
+        });
+        let choices = CHOICES.map(|vr| match DESCRIPTION.variable(vr).map(|v| v.kind) {
+            Some(Kind::Enumeration { start, .. }) => start,
+            _ => unreachable!("CHOICES are enumerations"),
+        });
+        let params = Params::default();
+        let plant = AnyPlant::new(
+            FormulationKind::ForceVelocity,
+            params,
+            &PhysicalState::at_rest_slack(&params, 0.0),
+            0.0,
+            Tolerances::default(),
+        )
+        .expect("the defaults are valid");
+        let mut model = Self {
+            values,
+            choices,
+            holding: [0.0; 2],
+            outputs: plant.outputs(),
+            plant,
+        };
+        // Outputs read before initialisation show the state it will start from.
+        model
+            .initialize(0.0, &NoLog)
+            .expect("the default initial state exists");
+        model
+    }
+
+    fn float64(&self, vr: u32) -> f64 {
+        match vr {
+            TIME => self.plant.time(),
+            HOLDING_U1 | HOLDING_U2 => self.holding[(vr - HOLDING_U1) as usize],
+            11..=32 => self.output(vr),
+            _ => self.value(vr),
+        }
+    }
+
+    fn set_float64(&mut self, vr: u32, value: f64) {
+        if let Some(k) = position(vr) {
+            self.values[k] = value;
+        }
+    }
+
+    fn int64(&self, vr: u32) -> i64 {
+        self.choice(vr)
+    }
+
+    fn set_int64(&mut self, vr: u32, value: i64) {
+        if let Some(k) = CHOICES.iter().position(|&c| c == vr) {
+            self.choices[k] = value;
+        }
+    }
+
+    fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
+        let params = self.params();
+        params.validate().map_err(|e| e.to_string())?;
+        let (state, holding) = self.initial_state(&params)?;
+        let formulation = self.formulation();
+        self.plant = AnyPlant::new(formulation, params, &state, start_time, self.tolerances())
+            .map_err(|e| e.to_string())?;
+        self.holding = holding;
+        self.outputs = self.plant.outputs();
+        log.log(
+            Category::Events,
+            &format!(
+                "initialised: {} formulation, θ = {} rad at t = {start_time} s",
+                formulation.name(),
+                state.angle
+            ),
+        );
+        Ok(())
+    }
+
+    fn step(&mut self, t_end: f64, log: &dyn Log) -> Result<(), StepFailure> {
+        let mode_before = self.plant.mode();
+        self.plant
+            .set_inputs(self.inputs())
+            .map_err(|e| StepFailure(e.to_string()))?;
+        self.plant
+            .advance_to(t_end)
+            .map_err(|e| StepFailure(e.to_string()))?;
+        let changed = self.plant.mode() ^ mode_before;
+        for m in Muscle::ALL {
+            let bit = slack_bit(m);
+            if changed & bit != 0 {
+                let now = if self.plant.mode() & bit != 0 {
+                    "slack"
+                } else {
+                    "taut"
+                };
+                log.log(
+                    Category::Events,
+                    &format!("{} tendon turned {now} before t = {t_end} s", m.name()),
+                );
+            }
+        }
+        self.outputs = self.plant.outputs();
+        Ok(())
+    }
+
+    fn encode(&self, out: &mut Vec<u8>) {
+        let mut w = Writer(out);
+        w.f64s(&self.values);
+        for &c in &self.choices {
+            w.u8(c as u8);
+        }
+        w.f64s(&self.holding);
+        self.plant.encode(&mut w);
+    }
+
+    fn decode(bytes: &[u8]) -> Result<Self, String> {
+        let malformed = |e: crate::codec::Malformed| format!("malformed plant state: {}", e.0);
+        let mut r = Reader::new(bytes);
+        let values = r.f64s().map_err(malformed)?;
+        let mut choices = [0; CHOICES.len()];
+        for (k, c) in choices.iter_mut().enumerate() {
+            *c = i64::from(r.u8().map_err(malformed)?);
+            let Some(Kind::Enumeration { declared_type, .. }) =
+                DESCRIPTION.variable(CHOICES[k]).map(|v| v.kind)
+            else {
+                unreachable!("CHOICES are enumerations");
+            };
+            if declared_type.name_of(*c).is_none() {
+                return Err(format!(
+                    "malformed plant state: {} = {c}",
+                    declared_type.name
+                ));
+            }
+        }
+        let holding = r.f64s().map_err(malformed)?;
+        let plant = AnyPlant::decode(&mut r).map_err(malformed)?;
+        r.finish().map_err(malformed)?;
+        let model = Self {
+            values,
+            choices,
+            holding,
+            outputs: plant.outputs(),
+            plant,
+        };
+        if model.plant.kind() != model.formulation() {
+            return Err("malformed plant state: formulation mismatch".into());
+        }
+        Ok(model)
+    }
+}
+
+/// A sink for messages nobody asked for.
+struct NoLog;
+
+impl Log for NoLog {
+    fn log(&self, _: Category, _: &str) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_checked_in_model_description_is_the_generated_one() {
+        let checked = include_str!("../../modelDescription/forearm_plant.xml");
+        assert!(
+            checked == DESCRIPTION.to_xml(),
+            "modelDescription/forearm_plant.xml drifted from the table: run \
+             `cargo xtask model-descriptions`"
+        );
+    }
+
+    #[test]
+    fn value_references_are_unique_and_ordered() {
+        for pair in VARIABLES.windows(2) {
+            assert!(
+                pair[0].value_reference < pair[1].value_reference,
+                "{}",
+                pair[1].name
+            );
+        }
+    }
+
+    #[test]
+    fn every_table_entry_maps_onto_the_model() {
+        let mut model = PlantModel::new();
+        for v in &VARIABLES {
+            match v.kind {
+                Kind::Float64 { start, .. } => {
+                    let value = model.float64(v.value_reference);
+                    assert!(value.is_finite(), "{} reads {value}", v.name);
+                    if let Some(start) = start {
+                        assert_eq!(value, start, "{} starts at its declared start", v.name);
+                        if v.causality != Causality::Input {
+                            model.set_float64(v.value_reference, start * 0.5 + 0.25);
+                            assert_eq!(model.float64(v.value_reference), start * 0.5 + 0.25);
+                        }
+                    }
+                }
+                Kind::Enumeration { start, .. } => {
+                    assert_eq!(model.int64(v.value_reference), start, "{}", v.name);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn declared_defaults_equal_the_core_defaults() {
+        let p = Params::default();
+        let rest = PhysicalState::at_rest_slack(&p, 0.0);
+        assert_eq!(REST_FIBER_LENGTH, rest.fiber_length);
+        let model = PlantModel::new();
+        assert_eq!(model.params(), p);
+        assert_eq!(model.formulation(), FormulationKind::default());
+        assert_eq!(model.tolerances(), Tolerances::default());
+        assert_eq!(model.inputs(), Inputs::default());
+    }
+
+    #[test]
+    fn the_default_start_is_the_thesis_operating_point() {
+        let model = PlantModel::new();
+        assert!((model.float64(TENDON_FORCE) - 48.81338).abs() < 1e-4);
+        assert!((model.float64(HOLDING_U1) - 0.0057864447).abs() < 1e-8);
+    }
+
+    #[test]
+    fn the_state_encoding_round_trips() {
+        let mut model = PlantModel::new();
+        model.set_float64(U1, 0.7);
+        model.step(0.01, &NoLog).unwrap();
+        let mut bytes = Vec::new();
+        model.encode(&mut bytes);
+        let mut copy = PlantModel::decode(&bytes).unwrap();
+        model.step(0.02, &NoLog).unwrap();
+        copy.step(0.02, &NoLog).unwrap();
+        assert_eq!(model.outputs, copy.outputs);
+        assert!(PlantModel::decode(&bytes[..bytes.len() - 1]).is_err());
+    }
+}
