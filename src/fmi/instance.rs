@@ -591,7 +591,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
             ));
             return (status, self.time);
         }
-        let target = self.time + h;
+        // The master's own clock sets the end, so that no rounding drift accumulates.
+        let target = t + h;
         if let Some(stop) = self.stop_time
             && target > stop + 1e-9 * stop.abs().max(1.0)
         {

@@ -2,14 +2,13 @@
 
 mod bench;
 mod fmu;
-mod plot;
 mod suite;
 
 use clap::{Parser, Subcommand};
 use forearm::FormulationKind;
 use forearm::plant::Tolerances;
 use forearm::scenario::{self, Trajectory};
-use std::fs::{self, File};
+use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -44,7 +43,7 @@ enum Task {
         #[arg(long, default_value_t = 1e-3)]
         interval: f64,
     },
-    /// The main job: simulate, write a CSV and a plot under the output folder.
+    /// The main job: build the FMUs, simulate through fmpy, write a CSV and a plot.
     Demo {
         #[arg(long, default_value = "out")]
         out_dir: PathBuf,
@@ -160,17 +159,22 @@ fn simulate(
     }
 }
 
+/// The main job: package the FMUs and simulate the active scenario through fmpy.
 fn demo(out_dir: &Path) -> Result<(), String> {
-    fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let trajectory = run_scenario("active", "force_velocity", tolerances(1e-8, None), 1e-3)?;
-    let csv = out_dir.join("active.csv");
-    let svg = out_dir.join("active.svg");
-    write_csv(&trajectory, &csv)?;
-    plot::trajectory(
-        &trajectory,
-        "Active scenario (thesis Figure 5.5): 0.1 s biceps pulse",
-        &svg,
-    )?;
-    println!("wrote {} and {}", csv.display(), svg.display());
-    Ok(())
+    let fmus = fmu::package_all()?;
+    let python = suite::python_env()?;
+    let out_dir =
+        std::path::absolute(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let script = root().join("xtask/python/demo.py");
+    let status = std::process::Command::new(python)
+        .arg(&script)
+        .arg(&fmus[0])
+        .arg(&out_dir)
+        .status()
+        .map_err(|e| format!("{}: {e}", script.display()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{} failed ({status})", script.display()))
+    }
 }

@@ -1,0 +1,189 @@
+//! The packaged forearm_plant.fmu, loaded with the `fmi` importer crate, against the core
+//! library stepped the same way.
+
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
+use forearm::FormulationKind;
+use forearm::fmi::plant::{
+    ANGLE, EXTERNAL_MOMENT, FORMULATION_VR, HAND_MASS, INITIAL, INITIALIZATION_VR, TENDON_FORCE,
+    U1, U2, Y1,
+};
+use forearm::formulation::Inputs;
+use forearm::plant::{AnyPlant, Tolerances};
+use forearm::scenario::{self, Scenario};
+use std::path::PathBuf;
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// Packages the FMUs once per test run (`cargo xtask fmu`), returning the plant's path.
+fn plant_fmu() -> &'static PathBuf {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| {
+        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let status = Command::new(env!("CARGO"))
+            .args(["run", "--quiet", "--release", "-p", "xtask", "--", "fmu"])
+            .current_dir(&root)
+            .status()
+            .expect("cargo runs");
+        assert!(status.success(), "cargo xtask fmu failed");
+        root.join("target/fmu/forearm_plant.fmu")
+    })
+}
+
+const STEP: f64 = 1e-3;
+
+/// The scenario's excitations over the step starting at `t`.
+fn excitation(s: &Scenario, t: f64) -> [f64; 2] {
+    [if t < s.pulse { 1.0 } else { 0.0 }, 0.0]
+}
+
+/// The outputs compared: y1 … y8, θ, θ̇, activations, tendon forces.
+const COMPARED: [u32; 14] = [
+    Y1,
+    Y1 + 1,
+    Y1 + 2,
+    Y1 + 3,
+    Y1 + 4,
+    Y1 + 5,
+    Y1 + 6,
+    Y1 + 7,
+    ANGLE,
+    ANGLE + 1,
+    ANGLE + 2,
+    ANGLE + 3,
+    TENDON_FORCE,
+    TENDON_FORCE + 1,
+];
+
+/// The core stepped at 1 ms with the inputs set at each communication point.
+fn core_run(s: &Scenario) -> Vec<[f64; 14]> {
+    let mut plant = AnyPlant::new(
+        FormulationKind::ForceVelocity,
+        s.params,
+        &s.initial,
+        0.0,
+        Tolerances::default(),
+    )
+    .unwrap();
+    let steps = (s.duration / STEP).round() as usize;
+    (0..steps)
+        .map(|k| {
+            let t = k as f64 * STEP;
+            plant
+                .set_inputs(Inputs {
+                    excitation: excitation(s, t),
+                    external_moment: 0.0,
+                })
+                .unwrap();
+            plant.advance_to(t + STEP).unwrap();
+            let o = plant.outputs();
+            let y = o.signals;
+            let st = o.state;
+            [
+                y[0],
+                y[1],
+                y[2],
+                y[3],
+                y[4],
+                y[5],
+                y[6],
+                y[7],
+                st.angle,
+                st.velocity,
+                st.activation[0],
+                st.activation[1],
+                st.tendon_force[0],
+                st.tendon_force[1],
+            ]
+        })
+        .collect()
+}
+
+/// The FMU stepped the same way.
+fn fmu_run(import: &Fmi3Import, s: &Scenario) -> Vec<[f64; 14]> {
+    let mut instance = import
+        .instantiate_cs("plant", false, true, false, false, &[])
+        .unwrap();
+    instance.set_int64(&[INITIALIZATION_VR], &[2]).unwrap(); // rest_slack
+    instance.set_int64(&[FORMULATION_VR], &[3]).unwrap();
+    instance
+        .set_float64(
+            &[INITIAL, HAND_MASS],
+            &[s.initial.angle, s.params.hand_mass],
+        )
+        .unwrap();
+    instance
+        .enter_initialization_mode(None, 0.0, Some(s.duration))
+        .unwrap();
+    instance.exit_initialization_mode().unwrap();
+    let steps = (s.duration / STEP).round() as usize;
+    let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
+    (0..steps)
+        .map(|k| {
+            let t = k as f64 * STEP;
+            let [u1, u2] = excitation(s, t);
+            instance
+                .set_float64(&[U1, U2, EXTERNAL_MOMENT], &[u1, u2, 0.0])
+                .unwrap();
+            instance
+                .do_step(
+                    t,
+                    STEP,
+                    true,
+                    &mut event,
+                    &mut terminate,
+                    &mut early,
+                    &mut reached,
+                )
+                .unwrap();
+            assert!(!event && !terminate && !early);
+            assert_eq!(reached, t + STEP);
+            let mut values = [0.0; 14];
+            instance.get_float64(&COMPARED, &mut values).unwrap();
+            values
+        })
+        .collect()
+}
+
+#[test]
+fn the_packaged_fmu_reproduces_the_core_on_every_scenario() {
+    let import: Fmi3Import = fmi::import::from_path(plant_fmu()).expect("the .fmu loads");
+    let description = <Fmi3Import as fmi::traits::FmiImport>::model_description(&import);
+    assert_eq!(description.fmi_version, "3.0");
+    for s in scenario::all() {
+        let expected = core_run(&s);
+        let actual = fmu_run(&import, &s);
+        assert_eq!(expected.len(), actual.len());
+        let mut worst = 0.0_f64;
+        for (row, (e, a)) in expected.iter().zip(&actual).enumerate() {
+            for k in 0..COMPARED.len() {
+                let error = (e[k] - a[k]).abs();
+                assert!(
+                    error <= 1e-12 * e[k].abs().max(1.0),
+                    "{}: variable {} at step {row}: FMU {} vs core {}",
+                    s.name,
+                    COMPARED[k],
+                    a[k],
+                    e[k]
+                );
+                worst = worst.max(error);
+            }
+        }
+        println!("{}: max difference {worst:e}", s.name);
+    }
+}
+
+#[test]
+fn a_wrong_instantiation_token_or_event_mode_is_refused() {
+    let import: Fmi3Import = fmi::import::from_path(plant_fmu()).unwrap();
+    assert!(
+        import
+            .instantiate_cs("plant", false, true, true, false, &[])
+            .is_err()
+    );
+    assert!(
+        import
+            .instantiate_cs("", false, true, false, false, &[])
+            .is_err()
+    );
+}
