@@ -763,3 +763,276 @@ impl Log for Buffer {
         self.0.borrow_mut().push((category, message.to_owned()));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::plant::{self, PlantModel};
+    use std::rc::Rc;
+
+    type Messages = Rc<RefCell<Vec<(Status, String, String)>>>;
+
+    #[derive(Clone, Default)]
+    struct Recorder(Messages);
+
+    impl Sink for Recorder {
+        fn emit(&self, status: Status, category: &str, message: &str) {
+            self.0
+                .borrow_mut()
+                .push((status, category.to_owned(), message.to_owned()));
+        }
+    }
+
+    fn instance() -> (Instance<PlantModel, Recorder>, Messages) {
+        let recorder = Recorder::default();
+        let messages = recorder.0.clone();
+        let token = plant::DESCRIPTION.instantiation_token;
+        let instance = Instance::new("test", token, false, recorder)
+            .map_err(|(_, message)| message)
+            .unwrap();
+        (instance, messages)
+    }
+
+    fn last(messages: &Messages) -> String {
+        messages
+            .borrow()
+            .last()
+            .map(|m| m.2.clone())
+            .unwrap_or_default()
+    }
+
+    fn stepping() -> (Instance<PlantModel, Recorder>, Messages) {
+        let (mut i, messages) = instance();
+        assert_eq!(i.enter_initialization_mode(None, 0.0, None), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        (i, messages)
+    }
+
+    #[test]
+    fn a_wrong_token_is_refused_with_a_message() {
+        let Err((_, message)) =
+            Instance::<PlantModel, _>::new("x", "{nope}", false, Recorder::default())
+        else {
+            panic!("a wrong token must be refused");
+        };
+        assert!(message.contains("instantiationToken"), "{message}");
+    }
+
+    #[test]
+    fn an_illegal_call_is_an_error_that_terminates() {
+        let (mut i, messages) = instance();
+        assert_eq!(i.do_step(0.0, 1e-3).0, Status::Error);
+        assert_eq!(i.state(), State::Terminated);
+        let message = last(&messages);
+        assert!(
+            message.contains("fmi3DoStep: illegal call sequence"),
+            "{message}"
+        );
+        assert!(message.contains("Instantiated"), "{message}");
+        // Terminated: getters still work, stepping does not, reset does.
+        let mut value = [0.0];
+        assert_eq!(i.get_float64(&[plant::ANGLE], &mut value), Status::Ok);
+        assert_eq!(i.terminate(), Status::Error);
+        assert_eq!(i.reset(), Status::Ok);
+        assert_eq!(i.state(), State::Instantiated);
+    }
+
+    #[test]
+    fn after_reset_the_instance_behaves_like_a_new_one() {
+        let (mut i, _) = stepping();
+        i.set_float64(&[plant::U1], &[1.0]);
+        for k in 0..100 {
+            i.do_step(k as f64 * 1e-3, 1e-3);
+        }
+        assert_eq!(i.reset(), Status::Ok);
+        let (fresh, _) = instance();
+        let vrs: Vec<u32> = plant::VARIABLES
+            .iter()
+            .filter(|v| matches!(v.kind, Kind::Float64 { .. }))
+            .map(|v| v.value_reference)
+            .collect();
+        let (mut a, mut b) = (vec![0.0; vrs.len()], vec![0.0; vrs.len()]);
+        assert_eq!(i.get_float64(&vrs, &mut a), Status::Ok);
+        let mut fresh = fresh;
+        assert_eq!(fresh.get_float64(&vrs, &mut b), Status::Ok);
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn values_are_checked_and_named_before_any_is_applied() {
+        let (mut i, messages) = instance();
+        let status = i.set_float64(&[plant::FOREARM_MASS, plant::GRAVITY], &[2.0, f64::NAN]);
+        assert_eq!(status, Status::Error);
+        assert!(
+            last(&messages).contains("gravity = NaN"),
+            "{}",
+            last(&messages)
+        );
+        assert_eq!(
+            i.model().float64(plant::FOREARM_MASS),
+            1.43,
+            "nothing was applied"
+        );
+        let (mut i, messages) = instance();
+        assert_eq!(
+            i.set_float64(&[plant::FOREARM_MASS], &[-1.0]),
+            Status::Error
+        );
+        assert!(last(&messages).contains("forearm.mass = -1 is outside its range [0, 50]"));
+        let (mut i, messages) = instance();
+        assert_eq!(i.set_float64(&[plant::ANGLE], &[0.1]), Status::Error);
+        assert!(
+            last(&messages).contains("elbow.angle cannot be set"),
+            "{}",
+            last(&messages)
+        );
+        let (mut i, messages) = instance();
+        assert_eq!(i.set_int64(&[plant::FORMULATION_VR], &[4]), Status::Error);
+        assert!(last(&messages).contains("formulation = 4 is not an item of Formulation"));
+        let (mut i, messages) = instance();
+        assert_eq!(
+            i.set_float64(&[plant::U1, plant::U2], &[0.5]),
+            Status::Error
+        );
+        assert!(
+            last(&messages).contains("nValues = 1"),
+            "{}",
+            last(&messages)
+        );
+        let (mut i, messages) = instance();
+        assert_eq!(i.get_float64(&[9999], &mut [0.0]), Status::Error);
+        assert!(last(&messages).contains("value reference 9999"));
+    }
+
+    #[test]
+    fn inputs_out_of_range_are_clamped_with_a_warning() {
+        let (mut i, messages) = stepping();
+        assert_eq!(i.set_float64(&[plant::U1], &[1.5]), Status::Warning);
+        assert!(last(&messages).contains("u1 = 1.5 is outside its range [0, 1]: clamped to 1"));
+        assert_eq!(i.model().float64(plant::U1), 1.0);
+    }
+
+    #[test]
+    fn fixed_parameters_are_fixed_once_stepping() {
+        let (mut i, messages) = stepping();
+        assert_eq!(i.set_float64(&[plant::HAND_MASS], &[5.0]), Status::Error);
+        assert!(last(&messages).contains("hand_mass cannot be set in state StepMode"));
+    }
+
+    #[test]
+    fn an_unusable_parameter_set_fails_initialisation_with_the_cores_message() {
+        let (mut i, messages) = instance();
+        assert_eq!(i.set_float64(&[plant::FOREARM_MASS], &[0.0]), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(None, 0.0, None), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Error);
+        let message = last(&messages);
+        assert!(
+            message.contains("fmi3ExitInitializationMode: forearm.mass = 0"),
+            "{message}"
+        );
+        assert_eq!(i.state(), State::Terminated);
+    }
+
+    #[test]
+    fn do_step_checks_its_arguments() {
+        let (mut i, messages) = stepping();
+        assert_eq!(i.do_step(0.5, 1e-3).0, Status::Error);
+        assert!(last(&messages).contains("does not match the instance's time 0 s"));
+        for h in [0.0, -1.0, f64::NAN] {
+            let (mut i, _) = stepping();
+            assert_eq!(i.do_step(0.0, h).0, Status::Error);
+        }
+        let (mut i, _) = instance();
+        i.enter_initialization_mode(None, 0.0, Some(0.01));
+        i.exit_initialization_mode();
+        assert_eq!(i.do_step(0.0, 0.02).0, Status::Error, "past the stop time");
+    }
+
+    #[test]
+    fn a_failed_step_is_discarded_and_leaves_the_state() {
+        let (mut i, messages) = instance();
+        let masses = [plant::BICEPS_PARAMETERS, plant::TRICEPS_PARAMETERS];
+        assert_eq!(i.set_float64(&masses, &[1e-6, 1e-6]), Status::Ok);
+        assert_eq!(i.set_float64(&[plant::U1], &[1.0]), Status::Ok);
+        i.enter_initialization_mode(None, 0.0, None);
+        i.exit_initialization_mode();
+        let mut before = [0.0; 2];
+        i.get_float64(&[plant::ANGLE, plant::TENDON_FORCE], &mut before);
+        let (status, reached) = i.do_step(0.0, 1.0);
+        assert_eq!((status, reached), (Status::Discard, 0.0));
+        assert!(last(&messages).contains("stiff"), "{}", last(&messages));
+        assert_eq!(i.state(), State::StepMode);
+        let mut after = [0.0; 2];
+        i.get_float64(&[plant::ANGLE, plant::TENDON_FORCE], &mut after);
+        assert_eq!(before, after);
+    }
+
+    #[test]
+    fn serialized_states_round_trip_and_bad_blobs_are_rejected() {
+        let (mut i, _) = stepping();
+        i.set_float64(&[plant::U1], &[0.3]);
+        for k in 0..50 {
+            i.do_step(k as f64 * 1e-3, 1e-3);
+        }
+        let saved = i.save().unwrap();
+        let bytes = i.serialize(&saved).unwrap();
+        for k in 50..80 {
+            i.do_step(k as f64 * 1e-3, 1e-3);
+        }
+        let mut end = [0.0];
+        i.get_float64(&[plant::ANGLE], &mut end);
+        let restored = i.deserialize(&bytes).unwrap();
+        assert_eq!(i.restore(&restored), Status::Ok);
+        for k in 50..80 {
+            i.do_step(k as f64 * 1e-3, 1e-3);
+        }
+        let mut again = [0.0];
+        i.get_float64(&[plant::ANGLE], &mut again);
+        assert_eq!(end, again);
+        let mut flipped = bytes.clone();
+        flipped[bytes.len() / 2] ^= 0x10;
+        for (blob, reason) in [
+            (&bytes[..bytes.len() - 1], "checksum"),
+            (&flipped[..], "checksum"),
+            (&b"not a state at all"[..], "no header"),
+            (&[][..], "no header"),
+        ] {
+            let (mut fresh, messages) = stepping();
+            assert!(fresh.deserialize(blob).is_err());
+            assert_eq!(fresh.state(), State::Terminated);
+            assert!(last(&messages).contains(reason), "{}", last(&messages));
+        }
+        let mut foreign = bytes.clone();
+        let token = plant::DESCRIPTION.instantiation_token.as_bytes();
+        let at = foreign
+            .windows(token.len())
+            .position(|w| w == token)
+            .unwrap();
+        foreign[at + 1] = b'0';
+        let body = foreign.len() - 4;
+        let checksum = crc32fast::hash(&foreign[..body]).to_le_bytes();
+        foreign[body..].copy_from_slice(&checksum);
+        let (mut fresh, messages) = stepping();
+        assert!(fresh.deserialize(&foreign).is_err());
+        assert!(
+            last(&messages).contains("belongs to another FMU"),
+            "{}",
+            last(&messages)
+        );
+    }
+
+    #[test]
+    fn log_categories_filter_messages() {
+        let (mut i, messages) = instance();
+        assert_eq!(i.set_debug_logging(true, &["logAll"]), Status::Ok);
+        i.set_float64(&[plant::U1], &[0.2]);
+        assert!(messages.borrow().iter().any(|m| m.1 == "logAll"));
+        assert_eq!(i.set_debug_logging(false, &[]), Status::Ok);
+        let count = messages.borrow().len();
+        i.set_float64(&[plant::FOREARM_MASS], &[-1.0]);
+        assert_eq!(messages.borrow().len(), count, "errors switched off too");
+        let (mut i, messages) = instance();
+        assert_eq!(i.set_debug_logging(true, &["logNonsense"]), Status::Error);
+        assert!(last(&messages).contains("unknown log category \"logNonsense\""));
+    }
+}
