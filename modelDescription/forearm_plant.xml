@@ -72,7 +72,8 @@
   <LogCategories>
     <Category name="logEvents" description="Mode changes: tendons turning slack or taut, initialisation, resets"/>
     <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
-    <Category name="logStatusError" description="Calls that returned fmi3Error or fmi3Discard"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
     <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
     <Category name="logAll" description="Every call and every message"/>
   </LogCategories>

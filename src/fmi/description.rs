@@ -137,16 +137,14 @@ pub struct Description {
 }
 
 /// Log categories every FMU of this project offers, with their descriptions.
-pub const LOG_CATEGORIES: [(&str, &str); 5] = [
+pub const LOG_CATEGORIES: [(&str, &str); 6] = [
     (
         "logEvents",
         "Mode changes: tendons turning slack or taut, initialisation, resets",
     ),
     ("logStatusWarning", "Calls that returned fmi3Warning"),
-    (
-        "logStatusError",
-        "Calls that returned fmi3Error or fmi3Discard",
-    ),
+    ("logStatusDiscard", "Calls that returned fmi3Discard"),
+    ("logStatusError", "Calls that returned fmi3Error"),
     ("logStatusFatal", "Calls that returned fmi3Fatal"),
     ("logAll", "Every call and every message"),
 ];

@@ -93,22 +93,26 @@ struct Filter([bool; LOG_CATEGORIES.len()]);
 
 impl Filter {
     fn new(logging_on: bool) -> Self {
-        // Warnings, errors and fatal errors are reported unless switched off; events and
-        // the trace of every call only when logging is on.
-        Self([logging_on, true, true, true, logging_on])
+        // Warnings, discards, errors and fatal errors are reported unless switched off;
+        // events and the trace of every call only when logging is on.
+        Self([logging_on, true, true, true, true, logging_on])
     }
 
     fn index(category: Category) -> usize {
         match category {
             Category::Events => 0,
             Category::Warning => 1,
-            Category::Error => 2,
-            Category::Fatal => 3,
+            Category::Discard => 2,
+            Category::Error => 3,
+            Category::Fatal => 4,
         }
     }
 
+    /// logAll, the trace of every call.
+    const ALL: usize = 5;
+
     fn enabled(&self, category: Category) -> bool {
-        self.0[Self::index(category)] || self.0[4]
+        self.0[Self::index(category)] || self.0[Self::ALL]
     }
 }
 
@@ -200,6 +204,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         match category {
             Category::Events => Status::Ok,
             Category::Warning => Status::Warning,
+            Category::Discard => Status::Discard,
             Category::Error => Status::Error,
             Category::Fatal => Status::Fatal,
         }
@@ -211,7 +216,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
 
     /// A line of the call trace (category logAll).
     fn trace(&self, message: fmt::Arguments) {
-        if self.filter.0[4] {
+        if self.filter.0[Filter::ALL] {
             self.sink
                 .emit(Status::Ok, "logAll", &format!("{}: {message}", self.name));
         }
@@ -613,7 +618,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             Err(failure) => {
                 self.model = before;
                 self.log(
-                    Category::Error,
+                    Category::Discard,
                     &format!(
                         "{F}: the step from {t} s to {target} s was discarded: {}; the state stays \
                          at {t} s",

@@ -16,6 +16,7 @@ use description::Description;
 pub enum Category {
     Events,
     Warning,
+    Discard,
     Error,
     Fatal,
 }

@@ -1,10 +1,11 @@
-"""Fixtures for the reference-model tests.
+"""Fixtures for the reference-model and FMU tests.
 
 ``reference`` integrates the Python reference model (once per scenario per
 session). ``rust_run`` runs ``cargo xtask simulate`` from the repository root
 (the parent of ``tests/``) and caches each (scenario, formulation) CSV for the
-session. Tests that need the Rust build are marked ``rust``; deselect them with
-``-m "not rust"`` (or ``-k "not rust"``).
+session. ``plant_fmu`` runs ``cargo xtask fmu`` once per session and returns the
+path of ``target/fmu/forearm_plant.fmu``. Tests that need the Rust build are
+marked ``rust``; deselect them with ``-m "not rust"`` (or ``-k "not rust"``).
 """
 
 from __future__ import annotations
@@ -25,7 +26,9 @@ RUST_RTOL = 1e-10
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "rust: needs `cargo xtask simulate` (builds the Rust crates)")
+    config.addinivalue_line(
+        "markers", "rust: needs `cargo xtask simulate` or `cargo xtask fmu` (builds the Rust crates)"
+    )
 
 
 class RustRun:
@@ -54,11 +57,18 @@ def reference():
     return get
 
 
+def _run_cargo(command: list[str]) -> None:
+    """Runs a cargo command in the repository root; fails the test with its stderr."""
+    if shutil.which("cargo") is None:
+        pytest.fail("cargo is not on PATH: the Rust comparisons cannot run")
+    done = subprocess.run(command, cwd=REPO_ROOT, capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.fail(f"{' '.join(command)} failed ({done.returncode}):\n{done.stderr}")
+
+
 @pytest.fixture(scope="session")
 def rust_run(tmp_path_factory):
     """rust_run(scenario, formulation) -> RustRun at --rtol RUST_RTOL."""
-    if shutil.which("cargo") is None:
-        pytest.fail("cargo is not on PATH: the Rust comparisons cannot run")
     out_dir = tmp_path_factory.mktemp("rust_runs")
     cache = {}
 
@@ -73,10 +83,19 @@ def rust_run(tmp_path_factory):
                 "--rtol", repr(RUST_RTOL),
                 "--out", str(out),
             ]
-            done = subprocess.run(command, cwd=REPO_ROOT, capture_output=True, text=True)
-            if done.returncode != 0:
-                pytest.fail(f"{' '.join(command)} failed ({done.returncode}):\n{done.stderr}")
+            _run_cargo(command)
             cache[key] = RustRun(out)
         return cache[key]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def plant_fmu() -> Path:
+    """Path of the plant FMU, built and packaged by ``cargo xtask fmu`` (once per session;
+    seconds when the build is up to date)."""
+    _run_cargo(["cargo", "xtask", "fmu"])
+    path = REPO_ROOT / "target" / "fmu" / "forearm_plant.fmu"
+    if not path.is_file():
+        pytest.fail(f"`cargo xtask fmu` succeeded but wrote no {path}")
+    return path
