@@ -7,6 +7,7 @@
 
 pub mod activation;
 pub mod codec;
+pub mod control;
 #[cfg(feature = "fmi")]
 pub mod fmi;
 pub mod formulation;

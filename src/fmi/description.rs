@@ -118,6 +118,24 @@ impl Variable {
     }
 }
 
+/// The rows of `parts` in one table (a table is built from shared pieces at compile time).
+pub const fn join<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
+    let mut rows = [parts[0][0]; N];
+    let mut k = 0;
+    let mut p = 0;
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            rows[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N, "the parts do not fill the table");
+    rows
+}
+
 /// What modelDescription.xml says about an FMU besides its variables.
 #[derive(Debug, Clone, Copy)]
 pub struct Description {

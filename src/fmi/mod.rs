@@ -6,6 +6,7 @@
 pub mod description;
 pub mod export;
 pub mod instance;
+pub mod lqr;
 pub mod plant;
 pub mod units;
 

@@ -3,7 +3,7 @@
 //! Value references are published: never renumber one, only add new ones.
 
 use super::description::{
-    Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable,
+    Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable, join,
 };
 use super::units as q;
 use super::{Category, Log, Model, StepFailure};
@@ -330,8 +330,100 @@ const fn initial(
     )
 }
 
-/// Every variable of the plant, in value-reference order.
-pub static VARIABLES: [Variable; 64] = [
+/// The plant's physical parameters, shared with the controller FMU (same names and value
+/// references, so that one parameter set configures both).
+pub const PLANT_PARAMETERS: [Variable; 22] = [
+    parameter(
+        "forearm.mass",
+        FOREARM_MASS,
+        "Forearm mass m (Table 5.1)",
+        &q::MASS,
+        1.43,
+        0.0,
+        50.0,
+    ),
+    parameter(
+        "forearm.length",
+        FOREARM_LENGTH,
+        "Forearm length l, elbow to hand (Table 5.1)",
+        &q::LENGTH,
+        0.333,
+        0.0,
+        2.0,
+    ),
+    parameter(
+        "forearm.com_from_distal",
+        COM_FROM_DISTAL,
+        "Distance c of the forearm's centre of mass from its distal end (Table 5.1)",
+        &q::LENGTH,
+        0.165,
+        0.0,
+        2.0,
+    ),
+    parameter(
+        "forearm.inertia",
+        FOREARM_INERTIA,
+        "Moment of inertia I of the forearm about its centre of mass (Table 5.1)",
+        &q::MOMENT_OF_INERTIA,
+        0.0575,
+        0.0,
+        10.0,
+    ),
+    parameter(
+        "gravity",
+        GRAVITY,
+        "Gravitational acceleration g",
+        &q::ACCELERATION,
+        9.81,
+        0.0,
+        100.0,
+    ),
+    parameter(
+        "hand_mass",
+        HAND_MASS,
+        "Mass Mw held in the hand (5 kg in Chapter V)",
+        &q::MASS,
+        0.0,
+        0.0,
+        500.0,
+    ),
+    BICEPS_TABLE[0],
+    BICEPS_TABLE[1],
+    BICEPS_TABLE[2],
+    BICEPS_TABLE[3],
+    BICEPS_TABLE[4],
+    BICEPS_TABLE[5],
+    BICEPS_TABLE[6],
+    BICEPS_TABLE[7],
+    TRICEPS_TABLE[0],
+    TRICEPS_TABLE[1],
+    TRICEPS_TABLE[2],
+    TRICEPS_TABLE[3],
+    TRICEPS_TABLE[4],
+    TRICEPS_TABLE[5],
+    TRICEPS_TABLE[6],
+    TRICEPS_TABLE[7],
+];
+
+/// The modelling options, shared with the controller FMU.
+pub const MODEL_OPTIONS: [Variable; 2] = [
+    choice(
+        "passive_force_units",
+        PASSIVE_FORCE_UNITS_VR,
+        "Reading of the parallel elastic force",
+        &PASSIVE_FORCE_UNITS,
+        1,
+    ),
+    choice(
+        "hand_inertia",
+        HAND_INERTIA_VR,
+        "Whether the hand mass adds inertia",
+        &HAND_INERTIA,
+        1,
+    ),
+];
+
+const IO: [Variable; 24] = [
     float(
         "time",
         TIME,
@@ -468,97 +560,17 @@ pub static VARIABLES: [Variable; 64] = [
         &q::DIMENSIONLESS,
         UNBOUNDED,
     ),
-    parameter(
-        "forearm.mass",
-        FOREARM_MASS,
-        "Forearm mass m (Table 5.1)",
-        &q::MASS,
-        1.43,
-        0.0,
-        50.0,
-    ),
-    parameter(
-        "forearm.length",
-        FOREARM_LENGTH,
-        "Forearm length l, elbow to hand (Table 5.1)",
-        &q::LENGTH,
-        0.333,
-        0.0,
-        2.0,
-    ),
-    parameter(
-        "forearm.com_from_distal",
-        COM_FROM_DISTAL,
-        "Distance c of the forearm's centre of mass from its distal end (Table 5.1)",
-        &q::LENGTH,
-        0.165,
-        0.0,
-        2.0,
-    ),
-    parameter(
-        "forearm.inertia",
-        FOREARM_INERTIA,
-        "Moment of inertia I of the forearm about its centre of mass (Table 5.1)",
-        &q::MOMENT_OF_INERTIA,
-        0.0575,
-        0.0,
-        10.0,
-    ),
-    parameter(
-        "gravity",
-        GRAVITY,
-        "Gravitational acceleration g",
-        &q::ACCELERATION,
-        9.81,
-        0.0,
-        100.0,
-    ),
-    parameter(
-        "hand_mass",
-        HAND_MASS,
-        "Mass Mw held in the hand (5 kg in Chapter V)",
-        &q::MASS,
-        0.0,
-        0.0,
-        500.0,
-    ),
-    BICEPS_TABLE[0],
-    BICEPS_TABLE[1],
-    BICEPS_TABLE[2],
-    BICEPS_TABLE[3],
-    BICEPS_TABLE[4],
-    BICEPS_TABLE[5],
-    BICEPS_TABLE[6],
-    BICEPS_TABLE[7],
-    TRICEPS_TABLE[0],
-    TRICEPS_TABLE[1],
-    TRICEPS_TABLE[2],
-    TRICEPS_TABLE[3],
-    TRICEPS_TABLE[4],
-    TRICEPS_TABLE[5],
-    TRICEPS_TABLE[6],
-    TRICEPS_TABLE[7],
-    choice(
-        "formulation",
-        FORMULATION_VR,
-        "State formulation",
-        &FORMULATION,
-        3,
-    ),
-    choice(
-        "passive_force_units",
-        PASSIVE_FORCE_UNITS_VR,
-        "Reading of the parallel elastic force",
-        &PASSIVE_FORCE_UNITS,
-        1,
-    ),
-    choice(
-        "hand_inertia",
-        HAND_INERTIA_VR,
-        "Whether the hand mass adds inertia",
-        &HAND_INERTIA,
-        1,
-    ),
+];
+
+const FORMULATION_CHOICE: [Variable; 1] = [choice(
+    "formulation",
+    FORMULATION_VR,
+    "State formulation",
+    &FORMULATION,
+    3,
+)];
+
+const SOLVER_AND_START: [Variable; 15] = [
     parameter(
         "rtol",
         RTOL,
@@ -687,6 +699,15 @@ pub static VARIABLES: [Variable; 64] = [
         UNIT_INTERVAL,
     ),
 ];
+
+/// Every variable of the plant, in value-reference order.
+pub static VARIABLES: [Variable; 64] = join(&[
+    &IO,
+    &PLANT_PARAMETERS,
+    &FORMULATION_CHOICE,
+    &MODEL_OPTIONS,
+    &SOLVER_AND_START,
+]);
 
 // Structural dependencies of the initial values (InitialUnknown).
 const ANGLE_DEPENDENCIES: &[u32] = &[INITIALIZATION_VR, INITIAL];
@@ -852,34 +873,30 @@ fn position(vr: u32) -> Option<usize> {
         .ok()
 }
 
-impl PlantModel {
-    fn value(&self, vr: u32) -> f64 {
-        position(vr).map_or(f64::NAN, |k| self.values[k])
-    }
+/// The FMU's stored values, read as the core's [`Params`]; shared by both FMUs, whose
+/// plant parameters have the same value references.
+pub trait PlantParameterValues {
+    /// The value of a Float64 variable.
+    fn value(&self, vr: u32) -> f64;
 
-    fn choice(&self, vr: u32) -> i64 {
-        CHOICES
-            .iter()
-            .position(|&c| c == vr)
-            .map_or(0, |k| self.choices[k])
-    }
-
-    fn muscle(&self, base: u32) -> MuscleParams {
-        let v = |field| self.value(base + field);
-        MuscleParams {
-            muscle_mass: v(0),
-            optimal_length: v(1),
-            tendon_slack_length: v(2),
-            max_velocity: v(3),
-            damping: v(4),
-            max_isometric_force: v(5),
-            activation_time_constant: v(6),
-            activation_ratio: v(7),
-        }
-    }
+    /// The value of an Enumeration variable.
+    fn choice(&self, vr: u32) -> i64;
 
     /// The core's parameters from the FMU's values.
-    pub fn params(&self) -> Params {
+    fn params(&self) -> Params {
+        let muscle = |base: u32| {
+            let v = |field| self.value(base + field);
+            MuscleParams {
+                muscle_mass: v(0),
+                optimal_length: v(1),
+                tendon_slack_length: v(2),
+                max_velocity: v(3),
+                damping: v(4),
+                max_isometric_force: v(5),
+                activation_time_constant: v(6),
+                activation_ratio: v(7),
+            }
+        };
         Params {
             forearm_mass: self.value(FOREARM_MASS),
             forearm_length: self.value(FOREARM_LENGTH),
@@ -887,8 +904,8 @@ impl PlantModel {
             forearm_inertia: self.value(FOREARM_INERTIA),
             gravity: self.value(GRAVITY),
             hand_mass: self.value(HAND_MASS),
-            biceps: self.muscle(BICEPS_PARAMETERS),
-            triceps: self.muscle(TRICEPS_PARAMETERS),
+            biceps: muscle(BICEPS_PARAMETERS),
+            triceps: muscle(TRICEPS_PARAMETERS),
             options: ModelOptions {
                 passive_force_units: match self.choice(PASSIVE_FORCE_UNITS_VR) {
                     2 => PassiveForceUnits::MaxIsometricForce,
@@ -901,7 +918,22 @@ impl PlantModel {
             },
         }
     }
+}
 
+impl PlantParameterValues for PlantModel {
+    fn value(&self, vr: u32) -> f64 {
+        position(vr).map_or(f64::NAN, |k| self.values[k])
+    }
+
+    fn choice(&self, vr: u32) -> i64 {
+        CHOICES
+            .iter()
+            .position(|&c| c == vr)
+            .map_or(0, |k| self.choices[k])
+    }
+}
+
+impl PlantModel {
     fn formulation(&self) -> FormulationKind {
         match self.choice(FORMULATION_VR) {
             1 => FormulationKind::Full,

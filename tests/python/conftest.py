@@ -4,12 +4,16 @@
 session). ``rust_run`` runs ``cargo xtask simulate`` from the repository root
 (the parent of ``tests/``) and caches each (scenario, formulation) CSV for the
 session. ``plant_fmu`` runs ``cargo xtask fmu`` once per session and returns the
-path of ``target/fmu/forearm_plant.fmu``. Tests that need the Rust build are
+path of ``target/fmu/forearm_plant.fmu``; ``lqr_fmu`` the controller's
+``target/fmu/forearm_lqr.fmu`` of the same run. ``rust_closed_loop`` runs ``cargo
+xtask closed-loop`` and ``rust_linearization`` ``cargo xtask linearization`` (each
+cached for the session). Tests that need the Rust build are
 marked ``rust``; deselect them with ``-m "not rust"`` (or ``-k "not rust"``).
 """
 
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 from pathlib import Path
@@ -99,3 +103,46 @@ def plant_fmu() -> Path:
     if not path.is_file():
         pytest.fail(f"`cargo xtask fmu` succeeded but wrote no {path}")
     return path
+
+
+@pytest.fixture(scope="session")
+def lqr_fmu(plant_fmu) -> Path:
+    """Path of the controller FMU, packaged by the same ``cargo xtask fmu`` run as ``plant_fmu``."""
+    path = plant_fmu.parent / "forearm_lqr.fmu"
+    if not path.is_file():
+        pytest.fail(f"`cargo xtask fmu` succeeded but wrote no {path}")
+    return path
+
+
+@pytest.fixture(scope="session")
+def rust_closed_loop(tmp_path_factory):
+    """rust_closed_loop(strategy, scale) -> RustRun of ``cargo xtask closed-loop``: the plant
+    under continuous LQR feedback from xn + scale·z0, sampled every 1 ms over 3 s."""
+    out_dir = tmp_path_factory.mktemp("rust_closed_loops")
+    cache = {}
+
+    def get(strategy: str, scale: float) -> RustRun:
+        key = (strategy, scale)
+        if key not in cache:
+            out = out_dir / f"{strategy}_{scale!r}.csv"
+            _run_cargo([
+                "cargo", "xtask", "closed-loop",
+                "--strategy", strategy,
+                "--scale", repr(scale),
+                "--duration", "3",
+                "--interval", "1e-3",
+                "--out", str(out),
+            ])
+            cache[key] = RustRun(out)
+        return cache[key]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def rust_linearization(tmp_path_factory) -> dict:
+    """The JSON document of ``cargo xtask linearization`` (A, B, C, x_op, u_op, R, and per
+    strategy K, Q, closed_loop_abscissa)."""
+    out = tmp_path_factory.mktemp("rust_linearization") / "linearization.json"
+    _run_cargo(["cargo", "xtask", "linearization", "--out", str(out)])
+    return json.loads(out.read_text())

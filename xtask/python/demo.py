@@ -1,10 +1,11 @@
-"""The main job's simulation: the thesis's active scenario through fmpy.
+"""The main job: the closed loop of forearm_plant.fmu and forearm_lqr.fmu through fmpy.
 
-Usage: demo.py PLANT_FMU OUT_DIR. Writes OUT_DIR/active.csv (time and every output, named as
-in the FMU) and OUT_DIR/active.png.
+Usage: demo.py PLANT_FMU LQR_FMU OUT_DIR. From the thesis's perturbation x0 = xn + z0
+(Figures 8.13-8.14) the full-state LQR returns the forearm to the operating point. Writes
+OUT_DIR/closed_loop.csv and OUT_DIR/closed_loop.png.
 """
 
-import math
+import csv
 import sys
 from pathlib import Path
 
@@ -12,42 +13,88 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from fmpy import simulate_fmu  # noqa: E402
-from fmpy.util import write_csv  # noqa: E402
+from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi3 import FMU3Slave  # noqa: E402
 
-#: The biceps pulse of Chapter V: u1 = 1 for 0 ≤ t < 0.1 s, then 0 (a repeated time is a step).
-PULSE = np.array(
-    [(0.0, 1.0, 0.0, 0.0), (0.1, 1.0, 0.0, 0.0), (0.1, 0.0, 0.0, 0.0), (3.0, 0.0, 0.0, 0.0)],
-    dtype=[(name, np.float64) for name in ("time", "u1", "u2", "external_moment")],
-)
+#: The thesis's perturbation z0 on [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (linsimulation.m).
+PERTURBATION = [0.2, 0.0, 30.0, 30.0, 0.0, 0.0, 0.2, 0.0]
+STEP = 1e-3
+DURATION = 3.0
+#: initial.* value references of the force-velocity states, in state order.
+INITIAL = [310, 311, 312, 313, 316, 317, 318, 319]
+SIGNALS = list(range(11, 19))
+EXCITATIONS = [1, 2]
+RECORDED = {
+    "elbow.angle": 21,
+    "biceps.tendon_force": 25,
+    "triceps.tendon_force": 26,
+    "biceps.activation": 23,
+    "triceps.activation": 24,
+}
 
 
-def main(fmu: str, out_dir: str) -> None:
+def instantiate(path: str, name: str) -> FMU3Slave:
+    description = read_model_description(path)
+    fmu = FMU3Slave(
+        guid=description.guid,
+        unzipDirectory=extract(path),
+        modelIdentifier=description.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+    fmu.instantiate()
+    return fmu
+
+
+def main(plant_path: str, lqr_path: str, out_dir: str) -> None:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    result = simulate_fmu(
-        fmu,
-        start_values={"initialization": 2, "initial.elbow.angle": math.pi / 2},
-        input=PULSE,
-        output_interval=1e-3,
-        stop_time=3.0,
-    )
-    write_csv(str(out / "active.csv"), result)
-    figure, (angle, force) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
-    angle.plot(result["time"], result["elbow.angle"], label="θ")
-    angle.axhline(-3 * math.pi / 10, color="grey", linestyle=":", label="θmin = −54°")
-    angle.set_ylabel("elbow angle θ (rad)")
-    angle.legend()
-    force.plot(result["time"], result["biceps.tendon_force"], label="biceps")
-    force.plot(result["time"], result["triceps.tendon_force"], label="triceps")
-    force.set_ylabel("tendon force Ft (N)")
-    force.set_xlabel("time (s)")
-    force.legend()
-    figure.suptitle("forearm_plant.fmu in fmpy: a 0.1 s biceps pulse lifts the hanging forearm")
+    lqr = instantiate(lqr_path, "lqr")
+    lqr.enterInitializationMode(startTime=0.0, stopTime=DURATION)
+    lqr.exitInitializationMode()
+    nominal = lqr.getFloat64(list(range(620, 628)))
+    plant = instantiate(plant_path, "plant")
+    plant.setInt64([300], [3])  # initialization = explicit
+    plant.setFloat64(INITIAL, [x + z for x, z in zip(nominal, PERTURBATION)])
+    plant.enterInitializationMode(startTime=0.0, stopTime=DURATION)
+    plant.exitInitializationMode()
+    rows = []
+    steps = round(DURATION / STEP)
+    for k in range(steps + 1):
+        t = k * STEP
+        lqr.setFloat64(SIGNALS, plant.getFloat64(SIGNALS))
+        u = lqr.getFloat64(EXCITATIONS)
+        rows.append([t, *plant.getFloat64(list(RECORDED.values())), *u])
+        if k == steps:
+            break
+        plant.setFloat64(EXCITATIONS, u)
+        plant.doStep(t, STEP)
+        lqr.doStep(t, STEP)
+    for fmu in (plant, lqr):
+        fmu.terminate()
+        fmu.freeInstance()
+    header = ["time", *RECORDED, "u1", "u2"]
+    with open(out / "closed_loop.csv", "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(header)
+        writer.writerows(rows)
+    columns = {name: [row[k] for row in rows] for k, name in enumerate(header)}
+    figure, axes = plt.subplots(4, 1, sharex=True, figsize=(8, 9))
+    plots = [
+        ("elbow angle θ (rad)", ["elbow.angle"]),
+        ("tendon force Ft (N)", ["biceps.tendon_force", "triceps.tendon_force"]),
+        ("activation a", ["biceps.activation", "triceps.activation"]),
+        ("excitation u", ["u1", "u2"]),
+    ]
+    for axis, (label, names) in zip(axes, plots):
+        for name in names:
+            axis.plot(columns["time"], columns[name], label=name)
+        axis.set_ylabel(label)
+        axis.legend(loc="upper right")
+    axes[-1].set_xlabel("time (s)")
+    figure.suptitle("forearm_plant.fmu + forearm_lqr.fmu (full-state LQR, r = 0.01) from xn + z0")
     figure.tight_layout()
-    figure.savefig(out / "active.png", dpi=120)
-    print(f"wrote {out / 'active.csv'} and {out / 'active.png'}")
+    figure.savefig(out / "closed_loop.png", dpi=120)
+    print(f"wrote {out / 'closed_loop.csv'} and {out / 'closed_loop.png'}")
 
 
 if __name__ == "__main__":

@@ -17,12 +17,19 @@ pub struct Fmu {
     pub documentation: &'static str,
 }
 
-pub fn fmus() -> [Fmu; 1] {
-    [Fmu {
-        package: "forearm-plant-fmu",
-        description: &forearm::fmi::plant::DESCRIPTION,
-        documentation: include_str!("../doc/plant.html"),
-    }]
+pub fn fmus() -> [Fmu; 2] {
+    [
+        Fmu {
+            package: "forearm-plant-fmu",
+            description: &forearm::fmi::plant::DESCRIPTION,
+            documentation: include_str!("../doc/plant.html"),
+        },
+        Fmu {
+            package: "forearm-lqr-fmu",
+            description: &forearm::fmi::lqr::DESCRIPTION,
+            documentation: include_str!("../doc/lqr.html"),
+        },
+    ]
 }
 
 /// The checked-in model description of `fmu`.

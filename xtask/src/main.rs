@@ -1,6 +1,7 @@
 //! `cargo xtask`: the project's tasks.
 
 mod bench;
+mod control;
 mod fmu;
 mod suite;
 
@@ -43,10 +44,31 @@ enum Task {
         #[arg(long, default_value_t = 1e-3)]
         interval: f64,
     },
-    /// The main job: build the FMUs, simulate through fmpy, write a CSV and a plot.
+    /// The main job: build both FMUs, run their closed loop through fmpy, write a CSV and
+    /// a plot.
     Demo {
         #[arg(long, default_value = "out")]
         out_dir: PathBuf,
+    },
+    /// The nonlinear plant under continuous LQR feedback from the thesis's perturbation.
+    ClosedLoop {
+        /// joint_position, muscle_length or full_state.
+        #[arg(long, default_value = "full_state")]
+        strategy: String,
+        /// Multiple of the thesis's perturbation z0.
+        #[arg(long, default_value_t = 1.0)]
+        scale: f64,
+        #[arg(long, default_value_t = 3.0)]
+        duration: f64,
+        #[arg(long, default_value_t = 1e-3)]
+        interval: f64,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// A, B, C, the operating point and K of each strategy, as JSON.
+    Linearization {
+        #[arg(long)]
+        out: PathBuf,
     },
     /// Build the FMUs in release mode and package them under target/fmu/.
     Fmu,
@@ -80,6 +102,15 @@ fn main() -> ExitCode {
             interval,
         ),
         Task::Demo { out_dir } => demo(&out_dir),
+        Task::ClosedLoop {
+            strategy,
+            scale,
+            duration,
+            interval,
+            out,
+        } => control::strategy(&strategy)
+            .and_then(|s| control::closed_loop(s, scale, duration, interval, &out)),
+        Task::Linearization { out } => control::linearization(&out),
         Task::Fmu => fmu::package_all().map(|_| ()),
         Task::ModelDescriptions => fmu::write_model_descriptions(),
         Task::Test => suite::run(),
@@ -159,7 +190,7 @@ fn simulate(
     }
 }
 
-/// The main job: package the FMUs and simulate the active scenario through fmpy.
+/// The main job: package both FMUs and run their closed loop through fmpy.
 fn demo(out_dir: &Path) -> Result<(), String> {
     let fmus = fmu::package_all()?;
     let python = suite::python_env()?;
@@ -168,7 +199,7 @@ fn demo(out_dir: &Path) -> Result<(), String> {
     let script = root().join("xtask/python/demo.py");
     let status = std::process::Command::new(python)
         .arg(&script)
-        .arg(&fmus[0])
+        .args(&fmus)
         .arg(&out_dir)
         .status()
         .map_err(|e| format!("{}: {e}", script.display()))?;
