@@ -236,6 +236,23 @@ mod tests {
     }
 
     #[test]
+    fn the_gain_sweep_stabilises_over_r_in_0_1() {
+        // Figures 8.1–8.10 sweep r over (0, 1]: every design stabilises, and a cheaper
+        // excitation (smaller r) buys larger gains.
+        let p = Params::default();
+        let rs: Vec<f64> = (0..=12)
+            .map(|k| 10f64.powf(-3.0 + 0.25 * k as f64))
+            .collect();
+        for strategy in Strategy::ALL {
+            let sweep = gain_sweep(&p, strategy, &rs).unwrap();
+            let norms: Vec<f64> = sweep.iter().map(|(_, k)| k.norm()).collect();
+            for pair in norms.windows(2) {
+                assert!(pair[1] < pair[0], "{strategy:?}: |K| {norms:?}");
+            }
+        }
+    }
+
+    #[test]
     fn bad_weights_are_a_named_error() {
         let p = Params::default();
         let weights = InputWeights {

@@ -100,7 +100,7 @@ const RESIDUAL_TOL: f64 = 1e-8;
 /// Relative change of the sign iterates that ends the iteration.
 const SIGN_TOL: f64 = 1e-12;
 const SIGN_MAX_ITER: usize = 100;
-const NEWTON_MAX_ITER: usize = 50;
+const NEWTON_MAX_ITER: usize = 100;
 const BALANCE_MAX_SWEEPS: usize = 100;
 /// QR (Schur, SVD, symmetric eigen) sweeps allowed per matrix dimension.
 const QR_SWEEPS_PER_DIM: usize = 100;
@@ -204,29 +204,28 @@ pub fn solve_care(
     let qb = DMatrix::from_fn(n, n, |i, j| q[(i, j)] * d[i] * d[j]);
     check_modes(&ab, &b_hat_b, &psd_factor(&qb)?)?;
 
-    let sign = matrix_sign(&hamiltonian(&ab, &gb, &qb))?;
-    let p0 = stable_graph(&sign)?;
-    eprintln!("DBG d {:?}", d.iter().map(|x| x.log2()).collect::<Vec<_>>());
-    eprintln!("DBG P0 diag {:?} residual {:.1e}", p0.diagonal().as_slice(), riccati_residual(&ab, &b_hat_b, &qb, &p0).1);
-    let pb = newton_refine(&ab, &b_hat_b, &qb, p0)?;
-    eprintln!("DBG Pb diag {:?}", pb.diagonal().as_slice());
-
-    let p = DMatrix::from_fn(n, n, |i, j| pb[(i, j)] / (d[i] * d[j]));
-    let gain = chol.solve(&b.tr_mul(&p));
-    let (_, residual) = riccati_residual(a, &b_hat, &q, &p);
-    // Closed loop in the balanced coordinates: D⁻¹(A − BK)D = Ã − B̃(KD).
-    let closed = ab
-        - DMatrix::from_fn(n, m, |i, j| b[(i, j)] / d[i])
-            * DMatrix::from_fn(m, n, |i, j| gain[(i, j)] * d[j]);
-    let closed_loop_abscissa = eigenvalues(&closed, "eigenvalue decomposition of A − BK")?
-        .iter()
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max);
-    if closed_loop_abscissa >= -TOL * closed.norm() {
+    let from_sign = matrix_sign(&hamiltonian(&ab, &gb, &qb))
+        .and_then(|sign| stable_graph(&sign))
+        .and_then(|p0| newton_refine(&ab, &b_hat_b, &qb, p0));
+    let pb = match from_sign {
+        Ok(pb) if closed_loop(&ab, &b_hat_b, &pb)?.1 => pb,
+        // The sign function is as accurate as the Hamiltonian's eigenvectors are well
+        // conditioned; if Newton went astray from it, Kleinman's iteration from Bass's
+        // stabilising start converges to the stabilising solution from any distance.
+        from_sign => bass_start(&ab, &b_hat_b)
+            .and_then(|p0| newton_refine(&ab, &b_hat_b, &qb, p0))
+            .or(from_sign)?,
+    };
+    let (closed_loop_abscissa, stabilising) = closed_loop(&ab, &b_hat_b, &pb)?;
+    if !stabilising {
         return Err(RiccatiError::NoStabilisingSolution(format!(
             "A − BK has an eigenvalue with real part {closed_loop_abscissa:.3e}"
         )));
     }
+
+    let p = DMatrix::from_fn(n, n, |i, j| pb[(i, j)] / (d[i] * d[j]));
+    let gain = chol.solve(&b.tr_mul(&p));
+    let (_, residual) = riccati_residual(a, &b_hat, &q, &p);
     Ok(CareSolution {
         p,
         gain,
@@ -460,6 +459,39 @@ fn smallest_singular_value(x: DMatrix<Complex<f64>>) -> Result<f64, RiccatiError
         ))
 }
 
+/// The spectral abscissa of A − B̂B̂ᵀP (similar to A − BK), and whether it is below
+/// −TOL‖A − B̂B̂ᵀP‖ (stabilising).
+fn closed_loop(
+    a: &DMatrix<f64>,
+    b_hat: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> Result<(f64, bool), RiccatiError> {
+    let closed = a - b_hat * b_hat.tr_mul(p);
+    let abscissa = eigenvalues(&closed, "eigenvalue decomposition of A − BK")?
+        .iter()
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    Ok((abscissa, abscissa < -TOL * closed.norm()))
+}
+
+/// A stabilising P₀ for Kleinman's iteration (Bass's method, Armstrong 1975): for β above
+/// the spectral abscissa of A, Z with (A + βI)Z + Z(A + βI)ᵀ = 2B̂B̂ᵀ is ≻ 0 when (A, B̂) is
+/// controllable, and (A − B̂B̂ᵀZ⁻¹)Z + Z(A − B̂B̂ᵀZ⁻¹)ᵀ = −2βZ puts the eigenvalues of
+/// A − B̂B̂ᵀZ⁻¹ left of −β: P₀ = Z⁻¹.
+fn bass_start(a: &DMatrix<f64>, b_hat: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
+    let n = a.nrows();
+    let beta = if a.norm() > 0.0 { a.norm() } else { 1.0 };
+    let shifted = (a + DMatrix::identity(n, n) * beta).transpose();
+    let failed = || {
+        RiccatiError::NoStabilisingSolution(
+            "no stabilising start either (Bass's Z is not positive definite)".into(),
+        )
+    };
+    let z = lyapunov_kronecker(&shifted, &(b_hat * b_hat.transpose() * -2.0)).ok_or_else(failed)?;
+    let p0 = z.cholesky().ok_or_else(failed)?.inverse();
+    Ok((&p0 + p0.transpose()) * 0.5)
+}
+
 /// H = [A −G; −Q −Aᵀ].
 fn hamiltonian(a: &DMatrix<f64>, g: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<f64> {
     let n = a.nrows();
@@ -539,8 +571,7 @@ fn stable_graph(s: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
         RiccatiError::Decomposition("singular value decomposition of the sign function's block"),
     )?;
     let (smallest, largest) = (svd.singular_values.min(), svd.singular_values.max());
-    eprintln!("DBG sigma ratio {:.1e}", smallest / largest);
-    if smallest <= 1e-16 * largest {
+    if smallest <= f64::EPSILON * largest {
         return Err(RiccatiError::NoStabilisingSolution(format!(
             "the stable invariant subspace of the Hamiltonian has a (numerically) singular top \
              block (σmin/σmax = {:.1e})",

@@ -590,6 +590,19 @@ mod tests {
     }
 
     #[test]
+    fn the_state_encoding_round_trips_and_redesigns() {
+        let mut model = LqrModel::new();
+        model.set_int64(STRATEGY_VR, 1);
+        model.set_float64(R, 0.05);
+        model.initialize(0.0, &crate::fmi::Quiet).unwrap();
+        let mut bytes = Vec::new();
+        model.encode(&mut bytes);
+        let copy = LqrModel::decode(&bytes).unwrap();
+        assert_eq!(copy.design, model.design);
+        assert!(LqrModel::decode(&bytes[..bytes.len() - 1]).is_err());
+    }
+
+    #[test]
     fn at_the_operating_point_the_law_outputs_the_holding_excitation() {
         let mut model = LqrModel::new();
         let c = model.design.linearization.c;

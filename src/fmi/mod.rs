@@ -27,6 +27,13 @@ pub trait Log {
     fn log(&self, category: Category, message: &str);
 }
 
+/// A sink for messages nobody asked for.
+pub struct Quiet;
+
+impl Log for Quiet {
+    fn log(&self, _: Category, _: &str) {}
+}
+
 /// Why a communication step failed; the model is back in its state before the step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepFailure(pub String);

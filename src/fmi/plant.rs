@@ -6,7 +6,7 @@ use super::description::{
     Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable, join,
 };
 use super::units as q;
-use super::{Category, Log, Model, StepFailure};
+use super::{Category, Log, Model, Quiet, StepFailure};
 use crate::codec::{Reader, Writer};
 use crate::formulation::{FormulationKind, Inputs, PhysicalState, slack_bit};
 use crate::operating_point::operating_point;
@@ -1054,7 +1054,7 @@ impl Model for PlantModel {
         };
         // Outputs read before initialisation show the state it will start from.
         model
-            .initialize(0.0, &NoLog)
+            .initialize(0.0, &Quiet)
             .expect("the default initial state exists");
         model
     }
@@ -1177,13 +1177,6 @@ impl Model for PlantModel {
     }
 }
 
-/// A sink for messages nobody asked for.
-struct NoLog;
-
-impl Log for NoLog {
-    fn log(&self, _: Category, _: &str) {}
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1255,12 +1248,12 @@ mod tests {
     fn the_state_encoding_round_trips() {
         let mut model = PlantModel::new();
         model.set_float64(U1, 0.7);
-        model.step(0.01, &NoLog).unwrap();
+        model.step(0.01, &Quiet).unwrap();
         let mut bytes = Vec::new();
         model.encode(&mut bytes);
         let mut copy = PlantModel::decode(&bytes).unwrap();
-        model.step(0.02, &NoLog).unwrap();
-        copy.step(0.02, &NoLog).unwrap();
+        model.step(0.02, &Quiet).unwrap();
+        copy.step(0.02, &Quiet).unwrap();
         assert_eq!(model.outputs, copy.outputs);
         assert!(PlantModel::decode(&bytes[..bytes.len() - 1]).is_err());
     }
