@@ -7,6 +7,7 @@ use super::description::{
     Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable, join,
 };
 use super::plant::{MODEL_OPTIONS, PLANT_PARAMETERS, PlantParameterValues};
+use super::store::Store;
 use super::units as q;
 use super::{Category, Log, Model, StepFailure};
 use crate::codec::{Reader, Writer};
@@ -368,10 +369,8 @@ pub static DESCRIPTION: Description = Description {
 /// The controller model behind the FMU.
 #[derive(Debug, Clone)]
 pub struct LqrModel {
-    /// The value of every Float64 parameter and input, by position in [`VARIABLES`].
-    values: [f64; VARIABLES.len()],
-    /// strategy, passive_force_units, hand_inertia.
-    choices: [i64; 3],
+    /// The parameters and the signals.
+    store: Store<{ VARIABLES.len() }, { CHOICES.len() }>,
     design: Design,
 }
 
@@ -381,22 +380,13 @@ const CHOICES: [u32; 3] = [
     MODEL_OPTIONS[1].value_reference,
 ];
 
-fn position(vr: u32) -> Option<usize> {
-    VARIABLES
-        .binary_search_by_key(&vr, |v| v.value_reference)
-        .ok()
-}
-
 impl PlantParameterValues for LqrModel {
     fn value(&self, vr: u32) -> f64 {
-        position(vr).map_or(f64::NAN, |k| self.values[k])
+        self.store.value(vr)
     }
 
     fn choice(&self, vr: u32) -> i64 {
-        CHOICES
-            .iter()
-            .position(|&c| c == vr)
-            .map_or(0, |k| self.choices[k])
+        self.store.choice(vr)
     }
 }
 
@@ -454,20 +444,11 @@ impl Model for LqrModel {
     }
 
     fn new() -> Self {
-        let values = VARIABLES.map(|v| match v.kind {
-            Kind::Float64 { start, .. } => start.unwrap_or(0.0),
-            Kind::Enumeration { .. } => 0.0,
-        });
-        let choices = CHOICES.map(|vr| match DESCRIPTION.variable(vr).map(|v| v.kind) {
-            Some(Kind::Enumeration { start, .. }) => start,
-            _ => unreachable!("CHOICES are enumerations"),
-        });
         let params = crate::params::Params::default();
         let design = design(&params, 0.0, Strategy::FullState, InputWeights::default())
             .expect("the default design exists");
         Self {
-            values,
-            choices,
+            store: Store::new(&VARIABLES, CHOICES),
             design,
         }
     }
@@ -488,9 +469,7 @@ impl Model for LqrModel {
     }
 
     fn set_float64(&mut self, vr: u32, value: f64) {
-        if let Some(k) = position(vr) {
-            self.values[k] = value;
-        }
+        self.store.set_value(vr, value);
     }
 
     fn int64(&self, vr: u32) -> i64 {
@@ -498,9 +477,7 @@ impl Model for LqrModel {
     }
 
     fn set_int64(&mut self, vr: u32, value: i64) {
-        if let Some(k) = CHOICES.iter().position(|&c| c == vr) {
-            self.choices[k] = value;
-        }
+        self.store.set_choice(vr, value);
     }
 
     fn initialize(&mut self, _start_time: f64, log: &dyn Log) -> Result<(), String> {
@@ -524,33 +501,18 @@ impl Model for LqrModel {
     }
 
     fn encode(&self, out: &mut Vec<u8>) {
-        let mut w = Writer(out);
-        w.f64s(&self.values);
-        for &c in &self.choices {
-            w.u8(c as u8);
-        }
+        self.store.encode(&mut Writer(out));
     }
 
     fn decode(bytes: &[u8]) -> Result<Self, String> {
-        let malformed = |e: crate::codec::Malformed| format!("malformed controller state: {}", e.0);
         let mut r = Reader::new(bytes);
+        let store = Store::new(&VARIABLES, CHOICES)
+            .decode(&mut r)
+            .map_err(|e| format!("malformed controller state: {e}"))?;
+        r.finish()
+            .map_err(|e| format!("malformed controller state: {}", e.0))?;
         let mut model = Self::new();
-        model.values = r.f64s().map_err(malformed)?;
-        for (k, c) in model.choices.iter_mut().enumerate() {
-            *c = i64::from(r.u8().map_err(malformed)?);
-            let Some(Kind::Enumeration { declared_type, .. }) =
-                DESCRIPTION.variable(CHOICES[k]).map(|v| v.kind)
-            else {
-                unreachable!("CHOICES are enumerations");
-            };
-            if declared_type.name_of(*c).is_none() {
-                return Err(format!(
-                    "malformed controller state: {} = {c}",
-                    declared_type.name
-                ));
-            }
-        }
-        r.finish().map_err(malformed)?;
+        model.store = store;
         // The design is a function of the parameters: recompute it.
         model.design = model
             .redesign()

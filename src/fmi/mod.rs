@@ -8,6 +8,7 @@ pub mod export;
 pub mod instance;
 pub mod lqr;
 pub mod plant;
+pub mod store;
 pub mod units;
 
 use description::Description;

@@ -5,6 +5,7 @@
 use super::description::{
     Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable, join,
 };
+use super::store::Store;
 use super::units as q;
 use super::{Category, Log, Model, Quiet, StepFailure};
 use crate::codec::{Reader, Writer};
@@ -848,11 +849,8 @@ pub static DESCRIPTION: Description = Description {
 /// The plant model behind the FMU.
 #[derive(Debug, Clone)]
 pub struct PlantModel {
-    /// The value of every Float64 parameter and input, by position in [`VARIABLES`]
-    /// (outputs' entries are unused).
-    values: [f64; VARIABLES.len()],
-    /// The enumeration parameters, in the order of [`CHOICES`].
-    choices: [i64; CHOICES.len()],
+    /// The parameters and inputs.
+    store: Store<{ VARIABLES.len() }, { CHOICES.len() }>,
     holding: [f64; 2],
     plant: AnyPlant,
     outputs: Outputs,
@@ -865,13 +863,6 @@ const CHOICES: [u32; 4] = [
     HAND_INERTIA_VR,
     INITIALIZATION_VR,
 ];
-
-/// The position of `vr` in [`VARIABLES`].
-fn position(vr: u32) -> Option<usize> {
-    VARIABLES
-        .binary_search_by_key(&vr, |v| v.value_reference)
-        .ok()
-}
 
 /// The FMU's stored values, read as the core's [`Params`]; shared by both FMUs, whose
 /// plant parameters have the same value references.
@@ -922,14 +913,11 @@ pub trait PlantParameterValues {
 
 impl PlantParameterValues for PlantModel {
     fn value(&self, vr: u32) -> f64 {
-        position(vr).map_or(f64::NAN, |k| self.values[k])
+        self.store.value(vr)
     }
 
     fn choice(&self, vr: u32) -> i64 {
-        CHOICES
-            .iter()
-            .position(|&c| c == vr)
-            .map_or(0, |k| self.choices[k])
+        self.store.choice(vr)
     }
 }
 
@@ -1028,14 +1016,6 @@ impl Model for PlantModel {
     }
 
     fn new() -> Self {
-        let values = VARIABLES.map(|v| match v.kind {
-            Kind::Float64 { start, .. } => start.unwrap_or(0.0),
-            Kind::Enumeration { .. } => 0.0,
-        });
-        let choices = CHOICES.map(|vr| match DESCRIPTION.variable(vr).map(|v| v.kind) {
-            Some(Kind::Enumeration { start, .. }) => start,
-            _ => unreachable!("CHOICES are enumerations"),
-        });
         let params = Params::default();
         let plant = AnyPlant::new(
             FormulationKind::ForceVelocity,
@@ -1046,8 +1026,7 @@ impl Model for PlantModel {
         )
         .expect("the defaults are valid");
         let mut model = Self {
-            values,
-            choices,
+            store: Store::new(&VARIABLES, CHOICES),
             holding: [0.0; 2],
             outputs: plant.outputs(),
             plant,
@@ -1069,9 +1048,7 @@ impl Model for PlantModel {
     }
 
     fn set_float64(&mut self, vr: u32, value: f64) {
-        if let Some(k) = position(vr) {
-            self.values[k] = value;
-        }
+        self.store.set_value(vr, value);
     }
 
     fn int64(&self, vr: u32) -> i64 {
@@ -1079,9 +1056,7 @@ impl Model for PlantModel {
     }
 
     fn set_int64(&mut self, vr: u32, value: i64) {
-        if let Some(k) = CHOICES.iter().position(|&c| c == vr) {
-            self.choices[k] = value;
-        }
+        self.store.set_choice(vr, value);
     }
 
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
@@ -1133,10 +1108,7 @@ impl Model for PlantModel {
 
     fn encode(&self, out: &mut Vec<u8>) {
         let mut w = Writer(out);
-        w.f64s(&self.values);
-        for &c in &self.choices {
-            w.u8(c as u8);
-        }
+        self.store.encode(&mut w);
         w.f64s(&self.holding);
         self.plant.encode(&mut w);
     }
@@ -1144,28 +1116,14 @@ impl Model for PlantModel {
     fn decode(bytes: &[u8]) -> Result<Self, String> {
         let malformed = |e: crate::codec::Malformed| format!("malformed plant state: {}", e.0);
         let mut r = Reader::new(bytes);
-        let values = r.f64s().map_err(malformed)?;
-        let mut choices = [0; CHOICES.len()];
-        for (k, c) in choices.iter_mut().enumerate() {
-            *c = i64::from(r.u8().map_err(malformed)?);
-            let Some(Kind::Enumeration { declared_type, .. }) =
-                DESCRIPTION.variable(CHOICES[k]).map(|v| v.kind)
-            else {
-                unreachable!("CHOICES are enumerations");
-            };
-            if declared_type.name_of(*c).is_none() {
-                return Err(format!(
-                    "malformed plant state: {} = {c}",
-                    declared_type.name
-                ));
-            }
-        }
+        let store = Store::new(&VARIABLES, CHOICES)
+            .decode(&mut r)
+            .map_err(|e| format!("malformed plant state: {e}"))?;
         let holding = r.f64s().map_err(malformed)?;
         let plant = AnyPlant::decode(&mut r).map_err(malformed)?;
         r.finish().map_err(malformed)?;
         let model = Self {
-            values,
-            choices,
+            store,
             holding,
             outputs: plant.outputs(),
             plant,
