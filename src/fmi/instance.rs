@@ -433,9 +433,16 @@ impl<M: Model, S: Sink> Instance<M, S> {
         )))
     }
 
-    fn before_get(&mut self, function: &str) -> Result<(), Status> {
+    /// The state check of a getter; in initialisation mode, values computed from the
+    /// parameters (outputs, calculated parameters) are brought up to date first.
+    fn before_get(&mut self, function: &str, vrs: &[u32]) -> Result<(), Status> {
         self.check(function, allowed::GET)?;
-        if self.state == State::InitializationMode {
+        let computed = vrs.iter().any(|&vr| {
+            M::description()
+                .variable(vr)
+                .is_some_and(|v| !matches!(v.causality, Causality::Parameter | Causality::Input))
+        });
+        if self.state == State::InitializationMode && computed {
             self.ensure_initialized(function)?;
         }
         Ok(())
@@ -443,7 +450,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
         const F: &str = "fmi3GetFloat64";
-        if let Err(status) = self.before_get(F) {
+        if let Err(status) = self.before_get(F, vrs) {
             return status;
         }
         if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
@@ -460,7 +467,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
 
     pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Status {
         const F: &str = "fmi3GetInt64";
-        if let Err(status) = self.before_get(F) {
+        if let Err(status) = self.before_get(F, vrs) {
             return status;
         }
         if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
@@ -936,6 +943,21 @@ mod tests {
             "{message}"
         );
         assert_eq!(i.state(), State::Terminated);
+    }
+
+    #[test]
+    fn in_initialization_mode_outputs_follow_the_parameters_and_parameters_stay_readable() {
+        let (mut i, _) = instance();
+        i.enter_initialization_mode(None, 0.0, None);
+        assert_eq!(i.set_float64(&[plant::INITIAL], &[0.3]), Status::Ok);
+        let mut angle = [0.0];
+        assert_eq!(i.get_float64(&[plant::ANGLE], &mut angle), Status::Ok);
+        assert_eq!(angle, [0.3], "the equilibrium at the new angle");
+        assert_eq!(i.set_float64(&[plant::FOREARM_MASS], &[0.0]), Status::Ok);
+        let mut mass = [1.0];
+        assert_eq!(i.get_float64(&[plant::FOREARM_MASS], &mut mass), Status::Ok);
+        assert_eq!(mass, [0.0]);
+        assert_eq!(i.get_float64(&[plant::ANGLE], &mut angle), Status::Error);
     }
 
     #[test]
