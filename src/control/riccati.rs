@@ -20,7 +20,7 @@
 //!    powers of two (so exact), gives Ã = D⁻¹AD, B̃ = D⁻¹B, Q̃ = DQD and P̃ = DPD. D balances
 //!    each row of the Hamiltonian H̃ = [Ã −G̃; −Q̃ −Ãᵀ] against its column by a
 //!    Parlett–Reinsch iteration (state i scales row i of [Ã −G̃] by 1/dᵢ and column i of
-//!    [Ã; −Q̃] by dᵢ, which keeps H̃ Hamiltonian).
+//!    [Ã; −Q̃] by dᵢ, which keeps H̃ Hamiltonian), then a common factor makes ‖G̃‖ = ‖Q̃‖.
 //! 3. **Hypotheses** (Hautus's PBH tests, on the balanced system): every eigenvalue λ of Ã
 //!    with Re λ ≥ −τ‖Ã‖ must be controllable, σ_min[(Ã − λI)/‖Ã‖, B̂/‖B̂‖] > τ, and seen by
 //!    Q, σ_min[(Ã − λI)/‖Ã‖; Ĉ/‖Ĉ‖] > τ with ĈᵀĈ = Q̃; τ = [`TOL`]. Else
@@ -32,9 +32,11 @@
 //! 4. **Matrix sign function** of H̃ by Newton's iteration Z ← (cZ + (cZ)⁻¹)/2 with
 //!    determinant scaling c = |det Z|^(−1/2n) until the change is at rounding level
 //!    (Roberts 1980; Byers 1987; Kenney & Laub 1991, 1995), each iterate made exactly
-//!    Hamiltonian again. The stable invariant subspace of H̃ is the range of [I; P̃] and
-//!    sign(H̃)[I; P̃] = −[I; P̃], so P̃ solves [S₁₂; S₂₂ + I]P̃ = −[S₁₁ + I; S₂₁] (least
-//!    squares, Byers 1987); a singular left side means no stabilising solution.
+//!    Hamiltonian again. The stable invariant subspace of H̃ is the range of [I; P̃] and of
+//!    I − sign(H̃); with an orthonormal basis [U₁; U₂] of the latter (QR with column
+//!    pivoting), P̃ = U₂U₁⁻¹ as in Laub's method (Byers's least-squares formula for P̃ from
+//!    the blocks of sign(H̃) loses digits when P̃ is large or anisotropic, and then Newton
+//!    can end on a non-stabilising solution). A singular U₁ means no stabilising solution.
 //! 5. **Newton refinement** (Kleinman 1968; Kenney, Laub & Wette 1990): Newton's method on
 //!    Res(P̃) = ÃᵀP̃ + P̃Ã − P̃G̃P̃ + Q̃ in defect-correction form,
 //!    (Ã − G̃P̃)ᵀΔ + Δ(Ã − G̃P̃) = −Res(P̃), P̃ ← P̃ + Δ, until the residual stops falling.
@@ -45,7 +47,8 @@
 //!    I ⊗ Aᵀ + Aᵀ ⊗ I and one step of iterative refinement, Skeel 1980; Bartels & Stewart
 //!    1972 would be the method for large n).
 //! 6. **Result**: P = D⁻¹P̃D⁻¹, K = R⁻¹BᵀP, the residual and the closed-loop abscissa, which
-//!    must be below −τ‖Ã − B̃K‖ (else [`RiccatiError::NoStabilisingSolution`]).
+//!    must be negative beyond rounding, below −nε‖Ã − B̃KD‖ (else
+//!    [`RiccatiError::NoStabilisingSolution`]).
 //!
 //! Why not an ordered Schur method (Laub 1979; scipy's `solve_continuous_are` is its QZ
 //! variant)? nalgebra cannot reorder a Schur form, and the refinement makes the first
@@ -60,6 +63,8 @@
 //! unobservability. On the test cases (`tests/data/care_cases.json`) P agrees with scipy's
 //! to scipy's own accuracy (≤ 6e-12), and on badly scaled cases with rank-1 Q where scipy
 //! is wrong from the 8th digit on (kind `hard`), with an exactly refined reference to 1e-14.
+//! Far beyond the design range (D spanning 10⁷, r = 10⁻⁸) the closed loop's poles span so
+//! many decades that the Kronecker solves lose digits and P may be good to 1e-8 only.
 //!
 //! # References
 //!
@@ -88,19 +93,19 @@
 //!   elimination", Math. Comput. 35(151), 817–832, 1980.
 
 use nalgebra::linalg::balancing::balance_parlett_reinsch;
-use nalgebra::{Complex, DMatrix, DVector, SVD, Schur, SymmetricEigen};
+use nalgebra::{ColPivQR, Complex, DMatrix, DVector, SVD, Schur, SymmetricEigen};
 use thiserror::Error;
 
 /// Relative size below which a quantity counts as zero: the asymmetry of Q and R, a negative
-/// eigenvalue of Q, the distance of a mode to the imaginary axis, to uncontrollability or to
-/// unobservability, and the smallest singular value of the subspace basis.
+/// eigenvalue of Q, and the distance of a mode of A to the imaginary axis, to
+/// uncontrollability or to unobservability.
 pub const TOL: f64 = 1e-10;
 /// Largest relative residual that the Newton refinement must reach (balanced coordinates).
 const RESIDUAL_TOL: f64 = 1e-8;
 /// Relative change of the sign iterates that ends the iteration.
 const SIGN_TOL: f64 = 1e-12;
 const SIGN_MAX_ITER: usize = 100;
-const NEWTON_MAX_ITER: usize = 100;
+const NEWTON_MAX_ITER: usize = 50;
 const BALANCE_MAX_SWEEPS: usize = 100;
 /// QR (Schur, SVD, symmetric eigen) sweeps allowed per matrix dimension.
 const QR_SWEEPS_PER_DIM: usize = 100;
@@ -204,20 +209,17 @@ pub fn solve_care(
     let qb = DMatrix::from_fn(n, n, |i, j| q[(i, j)] * d[i] * d[j]);
     check_modes(&ab, &b_hat_b, &psd_factor(&qb)?)?;
 
-    let from_sign = matrix_sign(&hamiltonian(&ab, &gb, &qb))
-        .and_then(|sign| stable_graph(&sign))
-        .and_then(|p0| newton_refine(&ab, &b_hat_b, &qb, p0));
-    let pb = match from_sign {
-        Ok(pb) if closed_loop(&ab, &b_hat_b, &pb)?.1 => pb,
-        // The sign function is as accurate as the Hamiltonian's eigenvectors are well
-        // conditioned; if Newton went astray from it, Kleinman's iteration from Bass's
-        // stabilising start converges to the stabilising solution from any distance.
-        from_sign => bass_start(&ab, &b_hat_b)
-            .and_then(|p0| newton_refine(&ab, &b_hat_b, &qb, p0))
-            .or(from_sign)?,
-    };
-    let (closed_loop_abscissa, stabilising) = closed_loop(&ab, &b_hat_b, &pb)?;
-    if !stabilising {
+    let sign = matrix_sign(&hamiltonian(&ab, &gb, &qb))?;
+    let pb = newton_refine(&ab, &b_hat_b, &qb, stable_graph(&sign)?)?;
+    // The closed loop D⁻¹(A − BK)D = Ã − B̂B̂ᵀP̃ must be stable beyond its eigenvalues'
+    // rounding errors (~nε‖Ã − B̂B̂ᵀP̃‖; near cheap control the fast poles make that norm
+    // huge, so no coarser tolerance).
+    let closed = &ab - &b_hat_b * b_hat_b.tr_mul(&pb);
+    let closed_loop_abscissa = eigenvalues(&closed, "eigenvalue decomposition of A − BK")?
+        .iter()
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if closed_loop_abscissa >= -(n as f64) * f64::EPSILON * closed.norm() {
         return Err(RiccatiError::NoStabilisingSolution(format!(
             "A − BK has an eigenvalue with real part {closed_loop_abscissa:.3e}"
         )));
@@ -459,39 +461,6 @@ fn smallest_singular_value(x: DMatrix<Complex<f64>>) -> Result<f64, RiccatiError
         ))
 }
 
-/// The spectral abscissa of A − B̂B̂ᵀP (similar to A − BK), and whether it is below
-/// −TOL‖A − B̂B̂ᵀP‖ (stabilising).
-fn closed_loop(
-    a: &DMatrix<f64>,
-    b_hat: &DMatrix<f64>,
-    p: &DMatrix<f64>,
-) -> Result<(f64, bool), RiccatiError> {
-    let closed = a - b_hat * b_hat.tr_mul(p);
-    let abscissa = eigenvalues(&closed, "eigenvalue decomposition of A − BK")?
-        .iter()
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max);
-    Ok((abscissa, abscissa < -TOL * closed.norm()))
-}
-
-/// A stabilising P₀ for Kleinman's iteration (Bass's method, Armstrong 1975): for β above
-/// the spectral abscissa of A, Z with (A + βI)Z + Z(A + βI)ᵀ = 2B̂B̂ᵀ is ≻ 0 when (A, B̂) is
-/// controllable, and (A − B̂B̂ᵀZ⁻¹)Z + Z(A − B̂B̂ᵀZ⁻¹)ᵀ = −2βZ puts the eigenvalues of
-/// A − B̂B̂ᵀZ⁻¹ left of −β: P₀ = Z⁻¹.
-fn bass_start(a: &DMatrix<f64>, b_hat: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
-    let n = a.nrows();
-    let beta = if a.norm() > 0.0 { a.norm() } else { 1.0 };
-    let shifted = (a + DMatrix::identity(n, n) * beta).transpose();
-    let failed = || {
-        RiccatiError::NoStabilisingSolution(
-            "no stabilising start either (Bass's Z is not positive definite)".into(),
-        )
-    };
-    let z = lyapunov_kronecker(&shifted, &(b_hat * b_hat.transpose() * -2.0)).ok_or_else(failed)?;
-    let p0 = z.cholesky().ok_or_else(failed)?.inverse();
-    Ok((&p0 + p0.transpose()) * 0.5)
-}
-
 /// H = [A −G; −Q −Aᵀ].
 fn hamiltonian(a: &DMatrix<f64>, g: &DMatrix<f64>, q: &DMatrix<f64>) -> DMatrix<f64> {
     let n = a.nrows();
@@ -560,15 +529,17 @@ fn matrix_sign(h: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
     })
 }
 
-/// P with range [I; P] the stable invariant subspace of H, from S = sign(H): the least
-/// squares solution of [S₁₂; S₂₂ + I]P = −[S₁₁ + I; S₂₁] (Byers 1987), symmetrised.
+/// P with range [I; P] the stable invariant subspace of H, from S = sign(H): QR with
+/// column pivoting gives an orthonormal basis [U₁; U₂] of the range of I − S (twice the
+/// projector onto that subspace), and P = U₂U₁⁻¹, symmetrised. As in Laub's Schur method,
+/// its accuracy degrades only as U₁ becomes singular, whereas Byers's least-squares formula
+/// [S₁₂; S₂₂ + I]P = −[S₁₁ + I; S₂₁] loses digits when P is large or anisotropic.
 fn stable_graph(s: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
     let n = s.nrows() / 2;
-    let shifted = s + DMatrix::identity(2 * n, 2 * n);
-    let lhs = shifted.columns(n, n).into_owned();
-    let rhs = -shifted.columns(0, n);
-    let svd = SVD::try_new(lhs, true, true, f64::EPSILON, QR_SWEEPS_PER_DIM * 2 * n).ok_or(
-        RiccatiError::Decomposition("singular value decomposition of the sign function's block"),
+    let basis = ColPivQR::new(DMatrix::identity(2 * n, 2 * n) - s).q();
+    let top_t = basis.view((0, 0), (n, n)).transpose();
+    let svd = SVD::try_new(top_t, true, true, f64::EPSILON, QR_SWEEPS_PER_DIM * n).ok_or(
+        RiccatiError::Decomposition("singular value decomposition of the subspace basis"),
     )?;
     let (smallest, largest) = (svd.singular_values.min(), svd.singular_values.max());
     if smallest <= f64::EPSILON * largest {
@@ -578,9 +549,10 @@ fn stable_graph(s: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
             smallest / largest
         )));
     }
+    // U₁ᵀPᵀ = U₂ᵀ.
     let p = svd
-        .solve(&rhs, 0.0)
-        .map_err(|_| RiccatiError::Decomposition("least-squares solve of the sign function"))?;
+        .solve(&basis.view((n, 0), (n, n)).transpose(), 0.0)
+        .map_err(|_| RiccatiError::Decomposition("solve with the subspace basis"))?;
     Ok((&p + p.transpose()) * 0.5)
 }
 
@@ -768,8 +740,14 @@ mod tests {
             if case["reference"] == "scipy+newton" {
                 assert!(error <= 1e-12, "{name}: ‖P − P_ref‖/‖P_ref‖ = {error:e}");
             }
+            // Measured ≤ 2e-15: the residual of P's own rounding (it is summed exactly enough).
             assert!(sol.residual <= 1e-13, "{name}: residual {:e}", sol.residual);
             assert!(sol.closed_loop_abscissa < 0.0, "{name}");
+            let lowest = sol.p.clone().symmetric_eigenvalues().min();
+            assert!(
+                lowest >= -1e-12 * sol.p.norm(),
+                "{name}: P ⪰ 0 ({lowest:e})"
+            );
             let gain = r
                 .clone()
                 .lu()

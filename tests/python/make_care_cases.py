@@ -23,8 +23,8 @@ Kinds of cases (``kind`` in the JSON), with r cycling through 1 ... 1e-4:
   ``shared/spec/model.md``; eigenvalues +27.3, -39.0, -209.9 +- 816.3i,
   -255.3 +- 606.5i, -20.46, -20), B(7,1) = B(8,2) = 100, the joint-position weight
   Q(1,1) = 1/pi, r = 1 ... 1e-4.
-- ``hard``: drawn like ``rank1``, but kept only where scipy is *not* accurate to
-  1e-9 (its error estimate, below, exceeds HARD_SCIPY_ERROR). Their reference
+- ``hard``: drawn like ``rank1``, but kept only where scipy is *not* accurate
+  (its error estimate, below, exceeds HARD_SCIPY_ERROR = 1e-8). Their reference
   ``p`` is scipy's P refined by Newton steps whose residuals are exact (until the
   step is below REFINED_ERROR), and ``p_scipy`` is scipy's own answer.
 
@@ -34,13 +34,14 @@ Every candidate is screened before it is kept:
    A0 with Re >= 0 the PBH matrices [A0 - lambda I, B0] and [A0 - lambda I; C0]
    (in the well-scaled coordinates, B0 and C0 normalised to the norm of A0) have
    a smallest singular value above PBH_MARGIN times their norm.
-2. scipy's answer is trustworthy: P is symmetric to 1e-11 (its symmetric part is kept), A - B K is Hurwitz, the
-   residual of P computed in exact rational arithmetic (``fractions``) is below
-   RESIDUAL_LIMIT relative to the sum of the terms' norms, and one Newton step
-   from P (a Lyapunov equation with that exact residual as right-hand side)
-   changes P by less than ERROR_LIMIT relative: that step estimates scipy's
-   forward error to first order, so P is accurate to ~1e-11 and the Rust
-   tolerance (1e-9) measures the Rust solver, not scipy.
+2. scipy's answer is trustworthy: P is symmetric to 1e-11 (its symmetric part
+   is kept), A - B K is Hurwitz, the residual of P computed in exact rational
+   arithmetic (``fractions``) is below RESIDUAL_LIMIT relative to the sum of the
+   terms' norms, and one Newton step from P (a Lyapunov equation with that
+   exact residual as right-hand side) changes P by less than ERROR_LIMIT
+   relative: that step estimates scipy's forward error to first order, so P is
+   accurate to ~1e-11 and the Rust tolerance (1e-9) measures the Rust solver,
+   not scipy.
 
 Every kept case has ``reference`` "scipy" (``p`` is scipy's P) except the
 ``hard`` ones ("scipy+newton"). In this stream about half of the scaled and
@@ -61,8 +62,9 @@ CPU, and its AVX-512 and AVX2 kernels change scipy's P here by up to ~1e-11
 relative, enough to flip the screening of some candidates and so the case set.
 The script therefore pins both OpenBLAS libraries (numpy's and scipy's) to their
 baseline x86-64 kernels and one thread before numpy is imported, which makes
-its output the same on every x86-64 CPU (not on other architectures).
-``test_care_cases.py`` reruns it and compares.
+its output the same on every x86-64 CPU (not on other architectures). Run it by
+hand, never from a test or CI (which must keep the machine's OpenBLAS settings):
+``test_care_cases.py`` instead checks the stored cases against scipy directly.
 
 Usage: python tests/python/make_care_cases.py [--out PATH]  (as a script: the
 pin must precede the first import of numpy in the process).
