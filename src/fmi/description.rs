@@ -387,6 +387,24 @@ fn variable_xml(v: &Variable) -> String {
     }
 }
 
+/// Checks every FMU's table must pass: value references strictly increasing (so unique
+/// and binary-searchable) and the checked-in model description equal to the generated one.
+#[cfg(test)]
+pub fn assert_table_is_published(description: &Description, checked_in: &str) {
+    for pair in description.variables.windows(2) {
+        assert!(
+            pair[0].value_reference < pair[1].value_reference,
+            "{} is out of value-reference order",
+            pair[1].name
+        );
+    }
+    assert!(
+        checked_in == description.to_xml(),
+        "modelDescription/{}.xml drifted from the table: run `cargo xtask model-descriptions`",
+        description.model_identifier
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

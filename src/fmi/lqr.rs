@@ -527,24 +527,11 @@ mod tests {
     use crate::fmi::plant::{BICEPS_PARAMETERS, FOREARM_LENGTH, FOREARM_MASS, TRICEPS_PARAMETERS};
 
     #[test]
-    fn the_checked_in_model_description_is_the_generated_one() {
-        let checked = include_str!("../../modelDescription/forearm_lqr.xml");
-        assert!(
-            checked == DESCRIPTION.to_xml(),
-            "modelDescription/forearm_lqr.xml drifted from the table: run \
-             `cargo xtask model-descriptions`"
+    fn the_table_is_published_as_checked_in() {
+        crate::fmi::description::assert_table_is_published(
+            &DESCRIPTION,
+            include_str!("../../modelDescription/forearm_lqr.xml"),
         );
-    }
-
-    #[test]
-    fn value_references_are_unique_and_ordered() {
-        for pair in VARIABLES.windows(2) {
-            assert!(
-                pair[0].value_reference < pair[1].value_reference,
-                "{}",
-                pair[1].name
-            );
-        }
         assert_eq!(FOREARM_MASS, PLANT_PARAMETERS[0].value_reference);
         assert_eq!(FOREARM_LENGTH, PLANT_PARAMETERS[1].value_reference);
         assert_eq!(BICEPS_PARAMETERS, PLANT_PARAMETERS[6].value_reference);

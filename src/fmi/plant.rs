@@ -1140,24 +1140,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_checked_in_model_description_is_the_generated_one() {
-        let checked = include_str!("../../modelDescription/forearm_plant.xml");
-        assert!(
-            checked == DESCRIPTION.to_xml(),
-            "modelDescription/forearm_plant.xml drifted from the table: run \
-             `cargo xtask model-descriptions`"
+    fn the_table_is_published_as_checked_in() {
+        crate::fmi::description::assert_table_is_published(
+            &DESCRIPTION,
+            include_str!("../../modelDescription/forearm_plant.xml"),
         );
-    }
-
-    #[test]
-    fn value_references_are_unique_and_ordered() {
-        for pair in VARIABLES.windows(2) {
-            assert!(
-                pair[0].value_reference < pair[1].value_reference,
-                "{}",
-                pair[1].name
-            );
-        }
     }
 
     #[test]
