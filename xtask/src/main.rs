@@ -2,6 +2,7 @@
 
 mod bench;
 mod control;
+mod figures;
 mod fmu;
 mod suite;
 
@@ -48,6 +49,12 @@ enum Task {
     /// a plot.
     Demo {
         #[arg(long, default_value = "out")]
+        out_dir: PathBuf,
+    },
+    /// Regenerate the thesis's figures from the library: data under OUT_DIR/data, PNGs in
+    /// OUT_DIR.
+    Figures {
+        #[arg(long, default_value = "out/figures")]
         out_dir: PathBuf,
     },
     /// The nonlinear plant under continuous LQR feedback from the thesis's perturbation.
@@ -102,6 +109,7 @@ fn main() -> ExitCode {
             interval,
         ),
         Task::Demo { out_dir } => demo(&out_dir),
+        Task::Figures { out_dir } => figures::run(&out_dir),
         Task::ClosedLoop {
             strategy,
             scale,
