@@ -380,19 +380,9 @@ const CHOICES: [u32; 3] = [
     MODEL_OPTIONS[1].value_reference,
 ];
 
-impl PlantParameterValues for LqrModel {
-    fn value(&self, vr: u32) -> f64 {
-        self.store.value(vr)
-    }
-
-    fn choice(&self, vr: u32) -> i64 {
-        self.store.choice(vr)
-    }
-}
-
 impl LqrModel {
     fn strategy(&self) -> Strategy {
-        match self.choice(STRATEGY_VR) {
+        match self.store.choice(STRATEGY_VR) {
             1 => Strategy::JointPosition,
             2 => Strategy::MuscleLength,
             _ => Strategy::FullState,
@@ -401,14 +391,14 @@ impl LqrModel {
 
     fn limits(&self) -> Limits {
         Limits {
-            min: self.value(U_MIN),
-            max: self.value(U_MAX),
+            min: self.store.value(U_MIN),
+            max: self.store.value(U_MAX),
         }
     }
 
     /// The design the parameters call for.
     fn redesign(&self) -> Result<Design, String> {
-        let params = self.params();
+        let params = self.store.params();
         params.validate().map_err(|e| e.to_string())?;
         let limits = self.limits();
         if limits.min > limits.max {
@@ -418,13 +408,13 @@ impl LqrModel {
             ));
         }
         let weights = InputWeights {
-            r: self.value(R),
-            r1: self.value(R1),
-            r2: self.value(R2),
+            r: self.store.value(R),
+            r1: self.store.value(R1),
+            r2: self.store.value(R2),
         };
         design(
             &params,
-            self.value(OPERATING_ANGLE),
+            self.store.value(OPERATING_ANGLE),
             self.strategy(),
             weights,
         )
@@ -432,7 +422,7 @@ impl LqrModel {
     }
 
     fn excitation(&self) -> [f64; 2] {
-        let y: [f64; 8] = std::array::from_fn(|k| self.value(Y1 + k as u32));
+        let y: [f64; 8] = std::array::from_fn(|k| self.store.value(Y1 + k as u32));
         self.design
             .control(&self.design.reconstruct(&y), self.limits())
     }
@@ -464,7 +454,7 @@ impl Model for LqrModel {
             }
             620..=627 => lin.x[(vr - X_OP) as usize],
             630 | 631 => lin.u[(vr - U_OP) as usize],
-            _ => self.value(vr),
+            _ => self.store.value(vr),
         }
     }
 
@@ -473,7 +463,7 @@ impl Model for LqrModel {
     }
 
     fn int64(&self, vr: u32) -> i64 {
-        self.choice(vr)
+        self.store.choice(vr)
     }
 
     fn set_int64(&mut self, vr: u32, value: i64) {
@@ -487,8 +477,8 @@ impl Model for LqrModel {
             &format!(
                 "designed the {} LQR at θn = {} rad, r = {}: closed-loop spectral abscissa {}",
                 self.strategy().name(),
-                self.value(OPERATING_ANGLE),
-                self.value(R),
+                self.store.value(OPERATING_ANGLE),
+                self.store.value(R),
                 self.design.closed_loop_abscissa
             ),
         );

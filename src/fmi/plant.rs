@@ -911,19 +911,19 @@ pub trait PlantParameterValues {
     }
 }
 
-impl PlantParameterValues for PlantModel {
+impl<const N: usize, const K: usize> PlantParameterValues for Store<N, K> {
     fn value(&self, vr: u32) -> f64 {
-        self.store.value(vr)
+        Store::value(self, vr)
     }
 
     fn choice(&self, vr: u32) -> i64 {
-        self.store.choice(vr)
+        Store::choice(self, vr)
     }
 }
 
 impl PlantModel {
     fn formulation(&self) -> FormulationKind {
-        match self.choice(FORMULATION_VR) {
+        match self.store.choice(FORMULATION_VR) {
             1 => FormulationKind::Full,
             2 => FormulationKind::LengthVelocity,
             _ => FormulationKind::ForceVelocity,
@@ -932,22 +932,22 @@ impl PlantModel {
 
     fn tolerances(&self) -> Tolerances {
         Tolerances {
-            rtol: self.value(RTOL),
-            atol: self.value(ATOL),
+            rtol: self.store.value(RTOL),
+            atol: self.store.value(ATOL),
             ..Tolerances::default()
         }
     }
 
     fn inputs(&self) -> Inputs {
         Inputs {
-            excitation: [self.value(U1), self.value(U2)],
-            external_moment: self.value(EXTERNAL_MOMENT),
+            excitation: [self.store.value(U1), self.store.value(U2)],
+            external_moment: self.store.value(EXTERNAL_MOMENT),
         }
     }
 
     /// The initial.* values.
     fn initial_values(&self) -> PhysicalState {
-        let v = |k| self.value(INITIAL + k);
+        let v = |k| self.store.value(INITIAL + k);
         PhysicalState {
             angle: v(0),
             velocity: v(1),
@@ -961,7 +961,7 @@ impl PlantModel {
     /// The initial physical state the parameters call for, and its holding excitation.
     fn initial_state(&self, p: &Params) -> Result<(PhysicalState, [f64; 2]), String> {
         let s = self.initial_values();
-        match self.choice(INITIALIZATION_VR) {
+        match self.store.choice(INITIALIZATION_VR) {
             1 => {
                 let op = operating_point(p, s.angle).map_err(|e| e.to_string())?;
                 Ok((op.state, op.excitation))
@@ -1043,7 +1043,7 @@ impl Model for PlantModel {
             TIME => self.plant.time(),
             HOLDING_U1 | HOLDING_U2 => self.holding[(vr - HOLDING_U1) as usize],
             11..=32 => self.output(vr),
-            _ => self.value(vr),
+            _ => self.store.value(vr),
         }
     }
 
@@ -1052,7 +1052,7 @@ impl Model for PlantModel {
     }
 
     fn int64(&self, vr: u32) -> i64 {
-        self.choice(vr)
+        self.store.choice(vr)
     }
 
     fn set_int64(&mut self, vr: u32, value: i64) {
@@ -1060,7 +1060,7 @@ impl Model for PlantModel {
     }
 
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
-        let params = self.params();
+        let params = self.store.params();
         params.validate().map_err(|e| e.to_string())?;
         let (state, holding) = self.initial_state(&params)?;
         let formulation = self.formulation();
@@ -1176,7 +1176,7 @@ mod tests {
         let rest = PhysicalState::at_rest_slack(&p, 0.0);
         assert_eq!(REST_FIBER_LENGTH, rest.fiber_length);
         let model = PlantModel::new();
-        assert_eq!(model.params(), p);
+        assert_eq!(model.store.params(), p);
         assert_eq!(model.formulation(), FormulationKind::default());
         assert_eq!(model.tolerances(), Tolerances::default());
         assert_eq!(model.inputs(), Inputs::default());
