@@ -34,10 +34,10 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi3 import FMU3Slave
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm, solve_continuous_are
 
+import fmu_instance
 import reference_model as rm
 
 pytestmark = pytest.mark.rust
@@ -85,57 +85,11 @@ NOMINAL = np.array([
 # --- FMU instances and the master ----------------------------------------------------------------
 
 
-class Instance:
-    """One co-simulation instance through fmpy's FMU3Slave, addressed by variable name.
+class Instance(fmu_instance.Instance):
+    """An instance initialised with the loop's stop time defined."""
 
-    The logger callback keeps every message as (status, category, text).
-    """
-
-    def __init__(self, description, unzip_dir: str, name: str):
-        self.variables = {v.name: v for v in description.modelVariables}
-        self.messages: list[tuple[int, str, str]] = []
-        self.fmu = FMU3Slave(
-            guid=description.guid,
-            unzipDirectory=unzip_dir,
-            modelIdentifier=description.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.fmu.instantiate(logMessage=self._log)
-        self.freed = False
-
-    def _log(self, environment, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-    def vrs(self, names) -> list[int]:
-        return [self.variables[n].valueReference for n in names]
-
-    def set(self, values: dict) -> None:
-        """Float64 with fmi3SetFloat64, Enumeration with fmi3SetInt64."""
-        for name, value in values.items():
-            if self.variables[name].type == "Enumeration":
-                self.fmu.setInt64(self.vrs([name]), [int(value)])
-            else:
-                self.fmu.setFloat64(self.vrs([name]), [float(value)])
-
-    def get(self, names) -> np.ndarray:
-        return np.array(self.fmu.getFloat64(self.vrs(names)))
-
-    def initialize(self, values: dict | None = None, stop_time: float = DURATION) -> None:
-        self.set(values or {})
-        self.fmu.enterInitializationMode(startTime=0.0, stopTime=stop_time)
-        self.fmu.exitInitializationMode()
-
-    def logged(self, *parts: str, status: int | None = None) -> list[str]:
-        return [
-            text
-            for s, _, text in self.messages
-            if all(p in text for p in parts) and (status is None or s == status)
-        ]
-
-    def free(self) -> None:
-        if not self.freed:
-            self.freed = True
-            self.fmu.freeInstance()
+    def initialize(self, values: dict | None = None, stop_time: float | None = DURATION) -> None:
+        super().initialize(values, stop_time)
 
 
 @dataclass

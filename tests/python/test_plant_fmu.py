@@ -25,9 +25,10 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi3 import FMU3Model, FMU3ScheduledExecution, FMU3Slave, fmi3Float64
+from fmpy.fmi3 import FMU3Model, FMU3ScheduledExecution, fmi3Float64
 from fmpy.validation import validate_fmu
 
+import fmu_instance
 import reference_model as rm
 
 pytestmark = pytest.mark.rust
@@ -94,49 +95,18 @@ def plant_dir(plant_fmu, tmp_path_factory):
     return extract(str(plant_fmu), unzipdir=str(tmp_path_factory.mktemp("forearm_plant")))
 
 
-class Plant:
-    """One co-simulation instance of the plant through fmpy's FMU3Slave.
-
-    The instance's logger callback keeps every message in ``messages`` as
-    (status, category, text). ``advance`` steps on the grid t_k = k·STEP (as fmpy's
+class Plant(fmu_instance.Instance):
+    """One instance of the plant. ``advance`` steps on the grid t_k = k·STEP (as fmpy's
     simulate_fmu does) and records the outputs after each step.
     """
 
     def __init__(self, description, unzip_dir, name="plant"):
-        self.variables = {v.name: v for v in description.modelVariables}
-        self.messages: list[tuple[int, str, str]] = []
-        self.fmu = FMU3Slave(
-            guid=description.guid,
-            unzipDirectory=unzip_dir,
-            modelIdentifier=description.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.fmu.instantiate(logMessage=self._log)
+        super().__init__(description, unzip_dir, name)
         self.k = 0  # index of the current communication point
-        self.freed = False
-
-    def _log(self, environment, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-    def vr(self, name: str) -> int:
-        return self.variables[name].valueReference
-
-    def set(self, values: dict) -> None:
-        """Sets Float64 variables with fmi3SetFloat64, Enumerations with fmi3SetInt64."""
-        for name, value in values.items():
-            if self.variables[name].type == "Enumeration":
-                self.fmu.setInt64([self.vr(name)], [int(value)])
-            else:
-                self.fmu.setFloat64([self.vr(name)], [float(value)])
-
-    def get(self, names) -> np.ndarray:
-        return np.array(self.fmu.getFloat64([self.vr(n) for n in names]))
 
     def initialize(self, values: dict | None = None) -> None:
         """Sets ``values`` in Instantiated, then enters and exits initialization mode at t = 0."""
-        self.set(values or {})
-        self.fmu.enterInitializationMode(startTime=0.0)
-        self.fmu.exitInitializationMode()
+        super().initialize(values)
         self.k = 0
 
     def advance(self, k_end: int, excitation=None) -> np.ndarray:
@@ -144,7 +114,7 @@ class Plant:
 
         Returns the OUTPUTS after each step, shape (k_end − k, len(OUTPUTS)).
         """
-        vrs = [self.vr(n) for n in OUTPUTS]
+        vrs = self.vrs(OUTPUTS)
         rows = []
         while self.k < k_end:
             t = self.k * STEP
@@ -154,19 +124,6 @@ class Plant:
             self.k += 1
             rows.append(self.fmu.getFloat64(vrs))
         return np.array(rows)
-
-    def logged(self, *parts: str, status: int | None = None) -> list[str]:
-        """The messages that contain every one of ``parts`` (and have ``status``, if given)."""
-        return [
-            text
-            for s, _, text in self.messages
-            if all(p in text for p in parts) and (status is None or s == status)
-        ]
-
-    def free(self) -> None:
-        if not self.freed:
-            self.freed = True
-            self.fmu.freeInstance()
 
 
 @pytest.fixture
