@@ -22,6 +22,7 @@ pub mod plant;
 pub mod scenario;
 pub mod sensors;
 pub mod tendon;
+pub mod thesis;
 
 #[cfg(test)]
 mod test_support;

@@ -167,12 +167,12 @@ mod tests {
     use crate::formulation::{ForceVelocity, ForearmSystem, Formulation, Inputs};
     use crate::integrator::OdeSystem;
     use crate::test_support::assert_close;
+    use crate::thesis;
 
-    /// simulation.m's nominal point, printed in (6.31).
-    const PRINTED_FT1: f64 = 48.81338308368773;
-    const PRINTED_FT2: f64 = 0.00579507754982;
-    const PRINTED_A1: f64 = 0.0282777126953;
-    const PRINTED_U1: f64 = 0.0057864447052;
+    const PRINTED_FT1: f64 = thesis::NOMINAL_TENDON_FORCE[0];
+    const PRINTED_FT2: f64 = thesis::NOMINAL_TENDON_FORCE[1];
+    const PRINTED_A1: f64 = thesis::NOMINAL_ACTIVATION;
+    const PRINTED_U1: f64 = thesis::NOMINAL_EXCITATION;
 
     #[test]
     fn reproduces_the_printed_operating_point() {

@@ -111,35 +111,14 @@ mod tests {
     use crate::formulation::{ForceVelocity, Formulation};
     use crate::operating_point::operating_point;
     use crate::params::Params;
-
-    /// (7.1) as printed, with the signs the OCR lost restored as model.md gives them.
-    #[rustfmt::skip]
-    const PRINTED_A: [[f64; 8]; 8] = [
-        [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        [730.61, -7.153, -0.4934, 0.1942, 0.0, 0.0, 0.0, 0.0],
-        [0.0, 6888.09, 0.0, 0.0, -173242.99, 0.0, 0.0, 0.0],
-        [0.0, -2112.68, 0.0, 0.0, 0.0, -203274.94, 0.0, 0.0],
-        [1305.93, 0.0, 2.4911, 0.0, -514.82, 0.0, -3995.87, 0.0],
-        [-1461.59, 0.0, 0.0, 3.493, 0.0, -420.17, 0.0, -5990.77],
-        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -20.463, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -20.0],
-    ];
+    use crate::thesis;
 
     #[test]
     fn the_printed_matrix_has_the_printed_eigenvalues() {
         // The eigenvalues printed under (7.1), to four significant digits: this checks the
         // eigen-solver on the thesis's own (erroneous) matrix.
-        let a = DMatrix::from_fn(8, 8, |i, k| PRINTED_A[i][k]);
-        let printed = [
-            Complex::new(27.305833945171, 0.0),
-            Complex::new(-20.0, 0.0),
-            Complex::new(-20.462915557642, 0.0),
-            Complex::new(-39.049990376535, 0.0),
-            Complex::new(-209.938134589428, 816.289551012281),
-            Complex::new(-209.938134589428, -816.289551012281),
-            Complex::new(-255.259918027473, 606.541414990671),
-            Complex::new(-255.259918027473, -606.541414990671),
-        ];
+        let a = DMatrix::from_fn(8, 8, |i, k| thesis::STATE_MATRIX[i][k]);
+        let printed = thesis::EIGENVALUES.map(|(re, im)| Complex::new(re, im));
         let computed = eigenvalues(&a);
         for expected in printed {
             let nearest = computed

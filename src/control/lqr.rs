@@ -5,7 +5,7 @@
 //! (simulation.m): joint position Q(1,1) = 1/π; muscle length Q(1,1) = (r1(0)² + r2(0)²)/0.2;
 //! full state Q = CᵀC.
 
-use super::linearize::{Linearization, linearize};
+use super::linearize::{InputMatrix, Linearization, StateMatrix, linearize};
 use super::riccati::{RiccatiError, solve_care};
 use crate::Muscle;
 use crate::formulation::{ForceVelocity, ForearmSystem, Formulation, Inputs};
@@ -103,44 +103,42 @@ pub fn design(
     strategy: Strategy,
     weights: InputWeights,
 ) -> Result<Design, DesignError> {
-    let InputWeights { r, r1, r2 } = weights;
-    if ![r, r1, r2].iter().all(|w| w.is_finite() && *w > 0.0) {
-        return Err(DesignError::Weights { r, r1, r2 });
-    }
     let lin = linearize(p, &operating_point(p, angle)?);
-    let dynamic = |m: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, m);
     let q = strategy.state_weight(&lin);
-    let weight = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![r * r1, r * r2]));
-    let solution = solve_care(
-        &dynamic(lin.a.as_slice(), 8, 8),
-        &dynamic(lin.b.as_slice(), 8, 2),
-        &dynamic(q.as_slice(), 8, 8),
-        &weight,
-    )?;
+    let (gain, closed_loop_abscissa) = optimal_gain(&lin.a, &lin.b, &q, weights)?;
     Ok(Design {
         strategy,
         weights,
-        gain: Gain::from_column_slice(solution.gain.as_slice()),
-        closed_loop_abscissa: solution.closed_loop_abscissa,
+        gain,
+        closed_loop_abscissa,
         linearization: lin,
     })
 }
 
-/// K at each r of `rs` (the sweep of Figures 8.1–8.10).
-pub fn gain_sweep(
-    p: &Params,
-    strategy: Strategy,
-    rs: &[f64],
-) -> Result<Vec<(f64, Gain)>, DesignError> {
-    rs.iter()
-        .map(|&r| {
-            let weights = InputWeights {
-                r,
-                ..InputWeights::default()
-            };
-            Ok((r, design(p, 0.0, strategy, weights)?.gain))
-        })
-        .collect()
+/// The LQR gain K = R⁻¹BᵀP of the linear model (A, B) under the state weight Q and the input
+/// weights, with the largest real part of the eigenvalues of A − BK.
+pub fn optimal_gain(
+    a: &StateMatrix,
+    b: &InputMatrix,
+    q: &SMatrix<f64, 8, 8>,
+    weights: InputWeights,
+) -> Result<(Gain, f64), DesignError> {
+    let InputWeights { r, r1, r2 } = weights;
+    if ![r, r1, r2].iter().all(|w| w.is_finite() && *w > 0.0) {
+        return Err(DesignError::Weights { r, r1, r2 });
+    }
+    let dynamic = |m: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, m);
+    let weight = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![r * r1, r * r2]));
+    let solution = solve_care(
+        &dynamic(a.as_slice(), 8, 8),
+        &dynamic(b.as_slice(), 8, 2),
+        &dynamic(q.as_slice(), 8, 8),
+        &weight,
+    )?;
+    Ok((
+        Gain::from_column_slice(solution.gain.as_slice()),
+        solution.closed_loop_abscissa,
+    ))
 }
 
 /// Excitation bounds: u is clamped to [min, max] (excitation cannot be negative).
@@ -244,8 +242,18 @@ mod tests {
             .map(|k| 10f64.powf(-3.0 + 0.25 * k as f64))
             .collect();
         for strategy in Strategy::ALL {
-            let sweep = gain_sweep(&p, strategy, &rs).unwrap();
-            let norms: Vec<f64> = sweep.iter().map(|(_, k)| k.norm()).collect();
+            let norms: Vec<f64> = rs
+                .iter()
+                .map(|&r| {
+                    let weights = InputWeights {
+                        r,
+                        ..InputWeights::default()
+                    };
+                    let d = design(&p, 0.0, strategy, weights).unwrap();
+                    assert!(d.closed_loop_abscissa < 0.0, "{strategy:?} at r = {r}");
+                    d.gain.norm()
+                })
+                .collect();
             for pair in norms.windows(2) {
                 assert!(pair[1] < pair[0], "{strategy:?}: |K| {norms:?}");
             }

@@ -772,33 +772,8 @@ mod tests {
     fn thesis_linearisation_over_the_r_sweep() {
         // The printed (7.1) of the thesis (model.md), B(7,1) = B(8,2) = 100, Q(1,1) = 1/π,
         // R = r·diag(100, 150), r from 1 down to 1e-8 in half decades.
-        let entries = [
-            ((1, 2), 1.0),
-            ((2, 1), 730.61),
-            ((2, 2), -7.153),
-            ((2, 3), -0.4934),
-            ((2, 4), 0.1942),
-            ((3, 2), 6888.09),
-            ((3, 5), -173242.99),
-            ((4, 2), -2112.68),
-            ((4, 6), -203274.94),
-            ((5, 1), 1305.93),
-            ((5, 3), 2.4911),
-            ((5, 5), -514.82),
-            ((5, 7), -3995.87),
-            ((6, 1), -1461.59),
-            ((6, 4), 3.493),
-            ((6, 6), -420.17),
-            ((6, 8), -5990.77),
-            ((7, 7), -20.463),
-            ((8, 8), -20.0),
-        ];
-        let mut a = DMatrix::zeros(8, 8);
-        for ((i, j), v) in entries {
-            a[(i - 1, j - 1)] = v;
-        }
-        let mut b = DMatrix::zeros(8, 2);
-        (b[(6, 0)], b[(7, 1)]) = (100.0, 100.0);
+        let a = DMatrix::from_column_slice(8, 8, crate::thesis::state_matrix().as_slice());
+        let b = DMatrix::from_column_slice(8, 2, crate::thesis::input_matrix().as_slice());
         let mut q = DMatrix::zeros(8, 8);
         q[(0, 0)] = 1.0 / std::f64::consts::PI;
         for k in 0..=16 {
