@@ -30,6 +30,8 @@ RECORDED = {
     "triceps.tendon_force": 26,
     "biceps.activation": 23,
     "triceps.activation": 24,
+    "biceps.fiber_length": 27,
+    "biceps.tendon_strain": 31,
 }
 
 
@@ -45,9 +47,9 @@ def instantiate(path: str, name: str) -> FMU3Slave:
     return fmu
 
 
-def main(plant_path: str, lqr_path: str, out_dir: str) -> None:
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+def closed_loop(plant_path: str, lqr_path: str) -> dict[str, list[float]]:
+    """The two FMUs coupled every STEP s from xn + z0 for DURATION s: the columns time,
+    RECORDED and u1, u2 (the controller's output, fed to the plant over the next step)."""
     lqr = instantiate(lqr_path, "lqr")
     lqr.enterInitializationMode(startTime=0.0, stopTime=DURATION)
     lqr.exitInitializationMode()
@@ -73,11 +75,19 @@ def main(plant_path: str, lqr_path: str, out_dir: str) -> None:
         fmu.terminate()
         fmu.freeInstance()
     header = ["time", *RECORDED, "u1", "u2"]
+    return {name: [row[k] for row in rows] for k, name in enumerate(header)}
+
+
+def main(plant_path: str, lqr_path: str, out_dir: str) -> None:
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    columns = closed_loop(plant_path, lqr_path)
+    header = list(columns)
+    rows = list(zip(*columns.values()))
     with open(out / "closed_loop.csv", "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(header)
         writer.writerows(rows)
-    columns = {name: [row[k] for row in rows] for k, name in enumerate(header)}
     figure, axes = plt.subplots(4, 1, sharex=True, figsize=(8, 9))
     plots = [
         ("elbow angle θ (rad)", ["elbow.angle"]),

@@ -19,7 +19,7 @@ const BATCHES: usize = 7;
 const MIN_BATCH: Duration = Duration::from_millis(40);
 
 /// Median CPU time of one call of `work`, in seconds.
-fn cpu_seconds(mut work: impl FnMut()) -> f64 {
+pub fn cpu_seconds(mut work: impl FnMut()) -> f64 {
     let mut reps = 1u32;
     loop {
         let start = ThreadTime::now();

@@ -4,6 +4,7 @@ mod bench;
 mod control;
 mod figures;
 mod fmu;
+mod reproduction;
 mod suite;
 
 use clap::{Parser, Subcommand};
@@ -51,11 +52,13 @@ enum Task {
         #[arg(long, default_value = "out")]
         out_dir: PathBuf,
     },
-    /// Regenerate the thesis's figures from the library: data under OUT_DIR/data, PNGs in
-    /// OUT_DIR.
+    /// Regenerate the thesis's figures from the library and the FMUs (data in DATA_DIR,
+    /// PNGs in FIGURE_DIR) and the tables of docs/reproduction.md.
     Figures {
         #[arg(long, default_value = "out/figures")]
-        out_dir: PathBuf,
+        data_dir: PathBuf,
+        #[arg(long, default_value = "docs/figures")]
+        figure_dir: PathBuf,
     },
     /// The nonlinear plant under continuous LQR feedback from the thesis's perturbation.
     ClosedLoop {
@@ -109,7 +112,10 @@ fn main() -> ExitCode {
             interval,
         ),
         Task::Demo { out_dir } => demo(&out_dir),
-        Task::Figures { out_dir } => figures::run(&out_dir),
+        Task::Figures {
+            data_dir,
+            figure_dir,
+        } => figures::run(&data_dir, &figure_dir),
         Task::ClosedLoop {
             strategy,
             scale,
