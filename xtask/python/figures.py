@@ -238,13 +238,13 @@ def initial_value_figures(index, data: Path, out: Path, drawn: list[str]) -> Non
         f"Thesis Figure 5.2: Simulation with Inaccurate IC's\n"
         f"(Full model, lm = ({lm}) m, Ft = 0; initial tendon strains {strain})"
     )
-    fig = trajectory_figure(
-        [
-            (read_csv(data / inaccurate["file"]), line("-"), "Full, inaccurate IC's (5.8)"),
-            (accurate, line("--"), "Full, accurate IC's"),
-        ],
-        title,
-    )
+    runs = [(read_csv(data / inaccurate["file"]), line("-"), "Full, (5.8): Ft = 0")]
+    for kind, file in inaccurate["consistent"].items():
+        style, label = FORMULATIONS[kind]
+        runs.append((read_csv(data / file), line(style), f"{label}, (5.8): Ft = Ft(ltm - lm)"))
+    runs.append((accurate, {"linestyle": "-", "color": "grey", "linewidth": 1},
+                 "Full, accurate IC's"))
+    fig = trajectory_figure(runs, title)
     save(fig, out, "5.2", drawn)
 
 

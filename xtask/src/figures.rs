@@ -81,8 +81,12 @@ pub struct ScenarioRuns {
 pub struct Inaccurate {
     /// The initial tendon strains these fibre lengths imply (biceps, triceps).
     pub initial_tendon_strain: [f64; 2],
-    /// The trajectory, or why the plant refused the state.
+    /// The Full model's trajectory (its state as (5.8) gives it: Ft = 0 with stretched
+    /// tendons), or why the plant refused the state.
     pub trajectory: Result<Trajectory, String>,
+    /// The length–velocity and force–velocity models from the same fibre lengths, whose
+    /// states make the tendon forces consistent with them (Ft = Ft(ltm − lm)).
+    pub consistent: Vec<(FormulationKind, Trajectory)>,
 }
 
 /// The integrator's work for one run at Matlab ode45's default tolerances.
@@ -195,6 +199,13 @@ impl FigureData {
             }
             Err(reason) => inaccurate["skipped"] = reason.as_str().into(),
         }
+        let mut consistent = serde_json::Map::new();
+        for (kind, trajectory) in &self.inaccurate.consistent {
+            let file = format!("passive_inaccurate_{}.csv", kind.name());
+            write_csv(trajectory, &data.join(&file))?;
+            consistent.insert(kind.name().into(), file.into());
+        }
+        inaccurate["consistent"] = consistent.into();
         let work: Vec<Value> = self
             .work
             .iter()
@@ -296,24 +307,49 @@ fn inaccurate() -> Result<Inaccurate, String> {
             s.params.muscle(m).tendon_slack_length,
         )
     });
-    let trajectory = simulate_from(&s.params, &initial, s.duration, tolerances())
-        .map(|(trajectory, _)| trajectory);
+    let trajectory = simulate_from(
+        FormulationKind::Full,
+        &s.params,
+        &initial,
+        s.duration,
+        tolerances(),
+    )
+    .map(|(trajectory, _)| trajectory);
+    let consistent_state = PhysicalState {
+        tendon_force: Muscle::ALL.map(|m| {
+            let fo = s.params.muscle(m).max_isometric_force;
+            tendon::force(initial_tendon_strain[m.index()], fo)
+        }),
+        ..initial
+    };
+    let consistent = [
+        FormulationKind::LengthVelocity,
+        FormulationKind::ForceVelocity,
+    ]
+    .into_iter()
+    .map(|kind| {
+        simulate_from(kind, &s.params, &consistent_state, s.duration, tolerances())
+            .map(|(trajectory, _)| (kind, trajectory))
+            .map_err(|e| format!("{} from (5.8): {e}", kind.name()))
+    })
+    .collect::<Result<_, _>>()?;
     Ok(Inaccurate {
         initial_tendon_strain,
         trajectory,
+        consistent,
     })
 }
 
-/// The Full model released from `initial` with no excitation, sampled to `duration` s, and
-/// the integrator's work.
+/// The model in formulation `kind` released from `initial` with no excitation, sampled to
+/// `duration` s, and the integrator's work.
 fn simulate_from(
+    kind: FormulationKind,
     p: &Params,
     initial: &PhysicalState,
     duration: f64,
     tolerances: Tolerances,
 ) -> Result<(Trajectory, Stats), String> {
-    let mut plant = AnyPlant::new(FormulationKind::Full, *p, initial, 0.0, tolerances)
-        .map_err(|e| e.to_string())?;
+    let mut plant = AnyPlant::new(kind, *p, initial, 0.0, tolerances).map_err(|e| e.to_string())?;
     let samples = (duration / INTERVAL).round() as usize;
     let mut times = (1..=samples)
         .map(|k| (k as f64 * INTERVAL).min(duration))
@@ -350,6 +386,7 @@ fn work() -> Result<Vec<Work>, String> {
     }
     let s = scenario::passive();
     let (_, stats) = simulate_from(
+        FormulationKind::Full,
         &s.params,
         &inaccurate_state(&s),
         s.duration,
@@ -383,7 +420,13 @@ fn timing() -> Result<Value, String> {
     let s = scenario::passive();
     let initial = inaccurate_state(&s);
     let seconds = bench::cpu_seconds(|| {
-        let run = simulate_from(&s.params, &initial, s.duration, ode45_tolerances());
+        let run = simulate_from(
+            FormulationKind::Full,
+            &s.params,
+            &initial,
+            s.duration,
+            ode45_tolerances(),
+        );
         black_box(run.expect("integrates"));
     });
     runs.push(json!({

@@ -728,6 +728,24 @@ fn findings(data: &FigureData) -> Result<Vec<Row>, String> {
         }
         Err(reason) => return Err(format!("the run from (5.8) failed: {reason}")),
     }
+    let consistent = &data.inaccurate.consistent;
+    let theta = |run: &forearm::scenario::Trajectory| run.column("elbow.angle").expect("column");
+    let agree = max_difference(&theta(&consistent[0].1), &theta(&consistent[1].1));
+    let full_apart = match &data.inaccurate.trajectory {
+        Ok(full) => max_difference(&theta(full), &theta(&consistent[1].1)),
+        Err(_) => f64::NAN,
+    };
+    rows.push(finding(
+        "the other formulations from the fibre lengths of (5.8)",
+        "Section 5.1",
+        "the three-state (Full) model is \"very sensitive to its initial conditions\", a \"huge disadvantage\"",
+        format!(
+            "with tendon forces consistent with lm (their states allow no other), length–velocity and force–velocity agree to {agree:.1e} rad; the Full model, started with Ft = 0, is up to {:.2}° from them",
+            degrees(full_apart)
+        ),
+        agree < 1e-5,
+        Reproduced,
+    ));
 
     // Computation time (Figure 5.11), as the integrator's work at ode45's tolerances.
     let evaluations = |scenario: &str, kind: FormulationKind, inaccurate: bool| {
