@@ -16,9 +16,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from fmpy import extract, read_model_description  # noqa: E402
-from fmpy.fmi3 import FMU3Slave  # noqa: E402
-
 import demo  # noqa: E402  (same folder: the closed loop of the two FMUs)
 
 #: Line style and legend label of each formulation, in the order of FormulationKind::ALL.
@@ -145,18 +142,6 @@ def scenario_runs(data: Path, files: dict[str, str]):
     ]
 
 
-def instantiate(path: str, name: str) -> FMU3Slave:
-    description = read_model_description(path)
-    fmu = FMU3Slave(
-        guid=description.guid,
-        unzipDirectory=extract(path),
-        modelIdentifier=description.coSimulation.modelIdentifier,
-        instanceName=name,
-    )
-    fmu.instantiate()
-    return fmu
-
-
 #: Plant outputs recorded from the FMU runs, by value reference (modelDescription).
 PLANT_OUTPUTS = {
     "elbow.angle": 21,
@@ -172,7 +157,7 @@ def fmu_scenario(plant_path: str, start: dict) -> dict[str, list[float]]:
     """A Chapter V scenario through forearm_plant.fmu (default formulation, force-velocity),
     a doStep every 1 ms: at rest with slack tendons at the start angle, u1 = 1 over every
     step that starts before the pulse's end."""
-    fmu = instantiate(plant_path, "scenario")
+    fmu = demo.instantiate(plant_path, "scenario")
     fmu.setInt64([300], [2])  # initialization = rest_slack
     fmu.setFloat64([310, 105], [start["angle"], start["hand_mass"]])
     fmu.enterInitializationMode(startTime=0.0, stopTime=start["duration"])

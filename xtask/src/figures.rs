@@ -10,7 +10,7 @@ use forearm::control::linearize::{Linearization, StateMatrix, linearize};
 use forearm::control::lqr::{
     ClosedLoop, Gain, InputWeights, Limits, PERTURBATION, Strategy, design, optimal_gain,
 };
-use forearm::formulation::{ForceVelocity, ForearmSystem};
+use forearm::formulation::{ForceVelocity, ForearmSystem, Formulation};
 use forearm::geometry::geometry;
 use forearm::integrator::{Integrator, OdeSystem, Settings, Stats};
 use forearm::operating_point::operating_point;
@@ -119,33 +119,25 @@ pub struct Loops {
     pub printed_gain: Vec<Gain>,
 }
 
-/// A loop sampled every [`INTERVAL`]: rows of [`LOOP_COLUMNS`] (time first).
+/// A loop sampled every [`INTERVAL`]: rows of [`loop_columns`].
 pub struct LoopRun {
     pub name: String,
     pub rows: Vec<[f64; 13]>,
 }
 
-/// The columns of a [`LoopRun`].
-pub const LOOP_COLUMNS: [&str; 13] = [
-    "time",
-    "elbow.angle",
-    "elbow.velocity",
-    "biceps.tendon_force",
-    "triceps.tendon_force",
-    "biceps.fiber_velocity",
-    "triceps.fiber_velocity",
-    "biceps.activation",
-    "triceps.activation",
-    "u1",
-    "u2",
-    "biceps.fiber_length",
-    "biceps.tendon_strain",
-];
+/// The columns of a [`LoopRun`]: time, the force–velocity states, u, and the biceps fibre
+/// length and tendon strain.
+pub fn loop_columns() -> Vec<&'static str> {
+    let mut columns = vec!["time"];
+    columns.extend(ForceVelocity::STATE_NAMES);
+    columns.extend(["u1", "u2", "biceps.fiber_length", "biceps.tendon_strain"]);
+    columns
+}
 
 impl LoopRun {
-    /// The column called `name` (see [`LOOP_COLUMNS`]).
+    /// The column called `name` (see [`loop_columns`]).
     pub fn column(&self, name: &str) -> Vec<f64> {
-        let k = LOOP_COLUMNS
+        let k = loop_columns()
             .iter()
             .position(|c| *c == name)
             .unwrap_or_else(|| panic!("no loop column {name}"));
@@ -661,7 +653,7 @@ fn simulate_loop(
 
 /// Writes `data/<name>.csv` and returns the file name.
 fn write_loop(data: &Path, run: &LoopRun) -> Result<String, String> {
-    let mut csv = LOOP_COLUMNS.join(",") + "\n";
+    let mut csv = loop_columns().join(",") + "\n";
     for row in &run.rows {
         let line: Vec<String> = row.iter().map(f64::to_string).collect();
         let _ = writeln!(csv, "{}", line.join(","));
