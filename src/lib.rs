@@ -18,6 +18,7 @@ pub mod limb;
 pub mod muscle;
 pub mod operating_point;
 pub mod params;
+pub mod physiology;
 pub mod plant;
 pub mod scenario;
 pub mod sensors;

@@ -425,6 +425,21 @@ impl AnyPlant {
         })
     }
 
+    /// Integrates to `t_end`, calling `watch(t, state)` with the physical state at the end of
+    /// each accepted step.
+    pub fn advance_watching(
+        &mut self,
+        t_end: f64,
+        mut watch: impl FnMut(f64, &PhysicalState),
+    ) -> Result<(), PlantError> {
+        dispatch!(self, p => {
+            let view = *p;
+            p.advance_observed(t_end, |segment| {
+                watch(segment.t1, &view.physical_state_of(&segment.eval(segment.t1)));
+            })
+        })
+    }
+
     pub fn physical_state(&self) -> PhysicalState {
         dispatch!(self, p => p.physical_state())
     }
@@ -462,6 +477,7 @@ impl AnyPlant {
 mod tests {
     use super::*;
     use crate::operating_point::operating_point;
+    use crate::physiology::{Limit, Monitor};
     use crate::scenario;
 
     fn light_muscles(mass: f64) -> scenario::Scenario {
@@ -636,5 +652,38 @@ mod tests {
         let s = PhysicalState::at_rest_slack(&p, 0.0);
         let err = Plant::<8, LengthVelocity>::new(p, &s, 0.0, bad).unwrap_err();
         assert!(err.to_string().starts_with("rtol = 0"), "{err}");
+    }
+
+    #[test]
+    fn a_torn_tendon_is_seen_once_and_its_recovery_once() {
+        // Released with the biceps tendon at 12 % strain (past rupture), the tendon recoils
+        // within milliseconds: the watch sees the excursion at the start and its end once.
+        let p = Params::default();
+        let force = tendon::force(0.12, p.biceps.max_isometric_force);
+        let initial =
+            PhysicalState::from_tendon_forces(&p, 0.0, 0.0, [force, 0.0], [0.0; 2], [0.0; 2]);
+        let mut plant = AnyPlant::new(
+            FormulationKind::ForceVelocity,
+            p,
+            &initial,
+            0.0,
+            Tolerances::default(),
+        )
+        .unwrap();
+        let mut monitor = Monitor::new();
+        let mut crossings = monitor.observe(&p, 0.0, &plant.physical_state());
+        plant
+            .advance_watching(0.2, |t, s| crossings.extend(monitor.observe(&p, t, s)))
+            .unwrap();
+        let rupture: Vec<_> = crossings
+            .iter()
+            .filter(|c| c.limit == Limit::Rupture)
+            .map(|c| (c.muscle, c.entered))
+            .collect();
+        assert_eq!(
+            rupture,
+            [(Muscle::Biceps, true), (Muscle::Biceps, false)],
+            "{crossings:?}"
+        );
     }
 }

@@ -1,0 +1,208 @@
+//! Physiological limits a trajectory can pass without any numerical failure: a tendon strain
+//! beyond rupture (10 %, Zajac; Section 5.3.2) and a fibre outside the force–length range
+//! 0.5 < lm/lo < 1.5 of (A.1), where it produces no active force.
+//!
+//! [`Monitor`] follows a trajectory and reports each excursion once: when it passes a limit
+//! and when it comes back.
+
+use crate::Muscle;
+use crate::formulation::PhysicalState;
+use crate::params::Params;
+use crate::tendon::{self, RUPTURE_STRAIN};
+use std::fmt;
+
+/// The bounds of the normalised fibre length where (A.1) gives active force.
+pub const FORCE_LENGTH_RANGE: (f64, f64) = (0.5, 1.5);
+
+/// A physiological limit of one muscle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    /// Tendon strain above [`RUPTURE_STRAIN`].
+    Rupture,
+    /// Normalised fibre length outside [`FORCE_LENGTH_RANGE`].
+    ForceLength,
+}
+
+impl Limit {
+    const ALL: [Self; 2] = [Self::Rupture, Self::ForceLength];
+
+    fn bit(self, muscle: Muscle) -> u8 {
+        let k = match self {
+            Self::Rupture => 0,
+            Self::ForceLength => 1,
+        };
+        1 << (2 * k + muscle.index())
+    }
+
+    /// The quantity the limit is on, in `s`: the strain, or lm/lo.
+    fn value(self, p: &Params, muscle: Muscle, s: &PhysicalState) -> f64 {
+        let mp = p.muscle(muscle);
+        match self {
+            Self::Rupture => tendon::strain(s.tendon_length(muscle), mp.tendon_slack_length),
+            Self::ForceLength => s.fiber_length[muscle.index()] / mp.optimal_length,
+        }
+    }
+
+    fn beyond(self, value: f64) -> bool {
+        match self {
+            Self::Rupture => value > RUPTURE_STRAIN,
+            Self::ForceLength => !(FORCE_LENGTH_RANGE.0 < value && value < FORCE_LENGTH_RANGE.1),
+        }
+    }
+}
+
+/// A crossing of a limit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Excursion {
+    pub muscle: Muscle,
+    pub limit: Limit,
+    /// True when the trajectory passed the limit, false when it came back.
+    pub entered: bool,
+    /// The time of the state where the crossing was seen, in s.
+    pub time: f64,
+    /// The strain, or lm/lo, there.
+    pub value: f64,
+}
+
+impl fmt::Display for Excursion {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        let name = self.muscle.name();
+        let t = self.time;
+        match (self.limit, self.entered) {
+            (Limit::Rupture, true) => write!(
+                f,
+                "{name} tendon strain {:.2} % passed the rupture strain {:.0} % at t = {t} s",
+                100.0 * self.value,
+                100.0 * RUPTURE_STRAIN
+            ),
+            (Limit::Rupture, false) => write!(
+                f,
+                "{name} tendon strain back below the rupture strain ({:.2} % at t = {t} s)",
+                100.0 * self.value
+            ),
+            (Limit::ForceLength, true) => write!(
+                f,
+                "{name} fibre length lm/lo = {:.3} left the force–length range ({}, {}) at t = \
+                 {t} s: the fibre produces no active force",
+                self.value, FORCE_LENGTH_RANGE.0, FORCE_LENGTH_RANGE.1
+            ),
+            (Limit::ForceLength, false) => write!(
+                f,
+                "{name} fibre length back in the force–length range (lm/lo = {:.3} at t = {t} s)",
+                self.value
+            ),
+        }
+    }
+}
+
+/// Which limits a trajectory is beyond, so that each crossing is reported once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Monitor {
+    beyond: u8,
+}
+
+impl Monitor {
+    /// A monitor that has seen nothing yet: a first state beyond a limit is a crossing.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The limits passed, as bits (for saving the monitor with a state).
+    pub fn bits(self) -> u8 {
+        self.beyond
+    }
+
+    /// The monitor of [`Monitor::bits`]; `None` for bits no limit has.
+    pub fn from_bits(bits: u8) -> Option<Self> {
+        (bits < 16).then_some(Self { beyond: bits })
+    }
+
+    /// Looks at the state `s` at time `t` and returns the crossings since the last look.
+    pub fn observe(&mut self, p: &Params, t: f64, s: &PhysicalState) -> Vec<Excursion> {
+        let mut crossings = vec![];
+        for muscle in Muscle::ALL {
+            for limit in Limit::ALL {
+                let value = limit.value(p, muscle, s);
+                let bit = limit.bit(muscle);
+                let beyond = limit.beyond(value);
+                if beyond != (self.beyond & bit != 0) {
+                    self.beyond ^= bit;
+                    crossings.push(Excursion {
+                        muscle,
+                        limit,
+                        entered: beyond,
+                        time: t,
+                        value,
+                    });
+                }
+            }
+        }
+        crossings
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::geometry;
+
+    /// At rest at θ = 0 with the biceps fibre of length `lm`.
+    fn with_biceps_fiber(p: &Params, lm: f64) -> PhysicalState {
+        let mut s = PhysicalState::at_rest_slack(p, 0.0);
+        s.fiber_length[0] = lm;
+        s
+    }
+
+    /// At rest at θ = 0 with the biceps tendon at `strain` (the fibre takes the rest of the
+    /// path).
+    fn with_biceps_strain(p: &Params, strain: f64) -> PhysicalState {
+        let path = geometry(Muscle::Biceps, 0.0).path_length;
+        with_biceps_fiber(p, path - p.biceps.tendon_slack_length * (1.0 + strain))
+    }
+
+    #[test]
+    fn each_crossing_is_reported_once_in_and_once_out() {
+        let p = Params::default();
+        let mut monitor = Monitor::new();
+        let rest = PhysicalState::at_rest_slack(&p, 0.0);
+        assert!(monitor.observe(&p, 0.0, &rest).is_empty());
+        let torn = with_biceps_strain(&p, 0.12);
+        let first = monitor.observe(&p, 1.0, &torn);
+        assert_eq!(first.len(), 1, "{first:?}");
+        assert_eq!(
+            (first[0].muscle, first[0].limit, first[0].entered),
+            (Muscle::Biceps, Limit::Rupture, true)
+        );
+        assert!((first[0].value - 0.12).abs() < 1e-12);
+        assert!(
+            first[0]
+                .to_string()
+                .contains("biceps tendon strain 12.00 % passed")
+        );
+        assert!(monitor.observe(&p, 2.0, &torn).is_empty(), "reported twice");
+        let back = monitor.observe(&p, 3.0, &rest);
+        assert_eq!(back.len(), 1);
+        assert!(!back[0].entered);
+    }
+
+    #[test]
+    fn a_fibre_outside_the_force_length_range_is_a_crossing() {
+        let p = Params::default();
+        let mut monitor = Monitor::new();
+        let short = with_biceps_fiber(&p, 0.45 * p.biceps.optimal_length);
+        let crossings = monitor.observe(&p, 0.5, &short);
+        let fl: Vec<_> = crossings
+            .iter()
+            .filter(|c| c.limit == Limit::ForceLength)
+            .collect();
+        assert_eq!(fl.len(), 1, "{crossings:?}");
+        assert!(
+            fl[0]
+                .to_string()
+                .contains("lm/lo = 0.450 left the force–length range")
+        );
+        let bits = monitor.bits();
+        assert_eq!(Monitor::from_bits(bits), Some(monitor));
+        assert_eq!(Monitor::from_bits(16), None);
+    }
+}
