@@ -5,7 +5,8 @@ session). ``rust_run`` runs ``cargo xtask simulate`` from the repository root
 (the parent of ``tests/``) and caches each (scenario, formulation) CSV for the
 session. ``plant_fmu`` runs ``cargo xtask fmu`` once per session and returns the
 path of ``target/fmu/forearm_plant.fmu``; ``lqr_fmu`` the controller's
-``target/fmu/forearm_lqr.fmu`` of the same run. ``rust_closed_loop`` runs ``cargo
+``target/fmu/forearm_lqr.fmu`` of the same run; ``raw_fmus`` both, extracted once with
+their libraries bound through ctypes (``fmi3_raw.Fmu``). ``rust_closed_loop`` runs ``cargo
 xtask closed-loop`` and ``rust_linearization`` ``cargo xtask linearization`` (each
 cached for the session). Tests that need the Rust build are
 marked ``rust``; deselect them with ``-m "not rust"`` (or ``-k "not rust"``).
@@ -21,6 +22,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import fmi3_raw
 import reference_model
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -112,6 +114,15 @@ def lqr_fmu(plant_fmu) -> Path:
     if not path.is_file():
         pytest.fail(f"`cargo xtask fmu` succeeded but wrote no {path}")
     return path
+
+
+@pytest.fixture(scope="session")
+def raw_fmus(plant_fmu, lqr_fmu, tmp_path_factory) -> dict[str, fmi3_raw.Fmu]:
+    """{"plant": ..., "lqr": ...}: both FMUs extracted once, every fmi3 function bound."""
+    return {
+        name: fmi3_raw.Fmu(path, str(tmp_path_factory.mktemp(f"raw_{name}")))
+        for name, path in (("plant", plant_fmu), ("lqr", lqr_fmu))
+    }
 
 
 @pytest.fixture(scope="session")
