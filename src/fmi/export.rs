@@ -317,29 +317,46 @@ pub unsafe fn transition<M: Model>(
     unsafe { with::<M>(instance, function, |h| call(&mut h.instance)) }
 }
 
-/// A function this FMU does not provide: logged, fmi3Error.
+/// Why this FMU provides a function in no state, for the message of [`unsupported`].
+pub mod reason {
+    pub const NO_EVENT_MODE: &str = "hasEventMode = false: it has no Event Mode";
+    pub const NO_STRUCTURAL_PARAMETERS: &str =
+        "no structural parameters: it has no Configuration Mode";
+    pub const NO_CLOCKS: &str = "it has no Clock variables";
+    pub const NO_DEPENDENCIES: &str = "providesPerElementDependencies = false";
+    pub const NO_DIRECTIONAL_DERIVATIVES: &str = "providesDirectionalDerivatives = false";
+    pub const NO_ADJOINT_DERIVATIVES: &str = "providesAdjointDerivatives = false";
+    pub const NO_OUTPUT_DERIVATIVES: &str = "maxOutputDerivativeOrder = 0";
+    pub const MODEL_EXCHANGE: &str = "a Model Exchange function";
+    pub const SCHEDULED_EXECUTION: &str = "a Scheduled Execution function";
+}
+
+/// A function this FMU does not provide, for `reason`: logged, fmi3Error.
 ///
 /// # Safety
 /// As [`handle`].
-pub unsafe fn unsupported<M: Model>(instance: fmi3Instance, function: &str) -> fmi3Status {
+pub unsafe fn unsupported<M: Model>(
+    instance: fmi3Instance,
+    function: &str,
+    reason: &str,
+) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
         with::<M>(instance, function, |h| {
-            h.instance
-                .check(function, allowed::NONE)
-                .err()
-                .unwrap_or(Status::Error)
+            h.instance.unsupported(function, reason)
         })
     }
 }
 
-/// Get or set of a type this FMU has no variables of: fine for zero value references.
+/// Get or set of a type this FMU has no variables of: fine for zero value references in
+/// the `allowed` states (those of fmi3Get or of fmi3Set).
 ///
 /// # Safety
 /// As [`handle`].
 pub unsafe fn no_variables_of_type<M: Model>(
     instance: fmi3Instance,
     function: &str,
+    allowed: u8,
     n_value_references: usize,
     value_references: *const fmi3ValueReference,
 ) -> fmi3Status {
@@ -347,7 +364,7 @@ pub unsafe fn no_variables_of_type<M: Model>(
     unsafe {
         with::<M>(instance, function, |h| {
             let i = &mut h.instance;
-            if let Err(status) = i.check(function, allowed::GET) {
+            if let Err(status) = i.check(function, allowed) {
                 return status;
             }
             if n_value_references == 0 {
@@ -840,12 +857,12 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@transition $model, fmi3Terminate, fmi3TerminateTYPE, Instance::terminate);
         $crate::export_fmi3!(@transition $model, fmi3Reset, fmi3ResetTYPE, Instance::reset);
 
-        $crate::export_fmi3!(@unsupported $model, fmi3EnterEventMode, fmi3EnterEventModeTYPE, ());
-        $crate::export_fmi3!(@unsupported $model, fmi3EnterConfigurationMode, fmi3EnterConfigurationModeTYPE, ());
-        $crate::export_fmi3!(@unsupported $model, fmi3ExitConfigurationMode, fmi3ExitConfigurationModeTYPE, ());
-        $crate::export_fmi3!(@unsupported $model, fmi3EvaluateDiscreteStates, fmi3EvaluateDiscreteStatesTYPE, ());
-        $crate::export_fmi3!(@unsupported $model, fmi3EnterContinuousTimeMode, fmi3EnterContinuousTimeModeTYPE, ());
-        $crate::export_fmi3!(@unsupported $model, fmi3EnterStepMode, fmi3EnterStepModeTYPE, ());
+        $crate::export_fmi3!(@unsupported $model, fmi3EnterEventMode, fmi3EnterEventModeTYPE, (), NO_EVENT_MODE);
+        $crate::export_fmi3!(@unsupported $model, fmi3EnterConfigurationMode, fmi3EnterConfigurationModeTYPE, (), NO_STRUCTURAL_PARAMETERS);
+        $crate::export_fmi3!(@unsupported $model, fmi3ExitConfigurationMode, fmi3ExitConfigurationModeTYPE, (), NO_STRUCTURAL_PARAMETERS);
+        $crate::export_fmi3!(@unsupported $model, fmi3EvaluateDiscreteStates, fmi3EvaluateDiscreteStatesTYPE, (), NO_EVENT_MODE);
+        $crate::export_fmi3!(@unsupported $model, fmi3EnterContinuousTimeMode, fmi3EnterContinuousTimeModeTYPE, (), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3EnterStepMode, fmi3EnterStepModeTYPE, (), NO_EVENT_MODE);
 
         /// # Safety
         /// As the FMI standard requires of the importer.
@@ -903,26 +920,26 @@ macro_rules! export_fmi3 {
         }
         check!(fmi3SetInt64, fmi3SetInt64TYPE);
 
-        $crate::export_fmi3!(@no_type $model, fmi3GetFloat32, fmi3GetFloat32TYPE, *mut fmi3Float32);
-        $crate::export_fmi3!(@no_type $model, fmi3GetInt8, fmi3GetInt8TYPE, *mut fmi3Int8);
-        $crate::export_fmi3!(@no_type $model, fmi3GetUInt8, fmi3GetUInt8TYPE, *mut fmi3UInt8);
-        $crate::export_fmi3!(@no_type $model, fmi3GetInt16, fmi3GetInt16TYPE, *mut fmi3Int16);
-        $crate::export_fmi3!(@no_type $model, fmi3GetUInt16, fmi3GetUInt16TYPE, *mut fmi3UInt16);
-        $crate::export_fmi3!(@no_type $model, fmi3GetInt32, fmi3GetInt32TYPE, *mut fmi3Int32);
-        $crate::export_fmi3!(@no_type $model, fmi3GetUInt32, fmi3GetUInt32TYPE, *mut fmi3UInt32);
-        $crate::export_fmi3!(@no_type $model, fmi3GetUInt64, fmi3GetUInt64TYPE, *mut fmi3UInt64);
-        $crate::export_fmi3!(@no_type $model, fmi3GetBoolean, fmi3GetBooleanTYPE, *mut fmi3Boolean);
-        $crate::export_fmi3!(@no_type $model, fmi3GetString, fmi3GetStringTYPE, *mut fmi3String);
-        $crate::export_fmi3!(@no_type $model, fmi3SetFloat32, fmi3SetFloat32TYPE, *const fmi3Float32);
-        $crate::export_fmi3!(@no_type $model, fmi3SetInt8, fmi3SetInt8TYPE, *const fmi3Int8);
-        $crate::export_fmi3!(@no_type $model, fmi3SetUInt8, fmi3SetUInt8TYPE, *const fmi3UInt8);
-        $crate::export_fmi3!(@no_type $model, fmi3SetInt16, fmi3SetInt16TYPE, *const fmi3Int16);
-        $crate::export_fmi3!(@no_type $model, fmi3SetUInt16, fmi3SetUInt16TYPE, *const fmi3UInt16);
-        $crate::export_fmi3!(@no_type $model, fmi3SetInt32, fmi3SetInt32TYPE, *const fmi3Int32);
-        $crate::export_fmi3!(@no_type $model, fmi3SetUInt32, fmi3SetUInt32TYPE, *const fmi3UInt32);
-        $crate::export_fmi3!(@no_type $model, fmi3SetUInt64, fmi3SetUInt64TYPE, *const fmi3UInt64);
-        $crate::export_fmi3!(@no_type $model, fmi3SetBoolean, fmi3SetBooleanTYPE, *const fmi3Boolean);
-        $crate::export_fmi3!(@no_type $model, fmi3SetString, fmi3SetStringTYPE, *const fmi3String);
+        $crate::export_fmi3!(@no_type $model, fmi3GetFloat32, fmi3GetFloat32TYPE, *mut fmi3Float32, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetInt8, fmi3GetInt8TYPE, *mut fmi3Int8, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetUInt8, fmi3GetUInt8TYPE, *mut fmi3UInt8, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetInt16, fmi3GetInt16TYPE, *mut fmi3Int16, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetUInt16, fmi3GetUInt16TYPE, *mut fmi3UInt16, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetInt32, fmi3GetInt32TYPE, *mut fmi3Int32, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetUInt32, fmi3GetUInt32TYPE, *mut fmi3UInt32, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetUInt64, fmi3GetUInt64TYPE, *mut fmi3UInt64, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetBoolean, fmi3GetBooleanTYPE, *mut fmi3Boolean, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3GetString, fmi3GetStringTYPE, *mut fmi3String, GET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetFloat32, fmi3SetFloat32TYPE, *const fmi3Float32, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetInt8, fmi3SetInt8TYPE, *const fmi3Int8, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetUInt8, fmi3SetUInt8TYPE, *const fmi3UInt8, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetInt16, fmi3SetInt16TYPE, *const fmi3Int16, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetUInt16, fmi3SetUInt16TYPE, *const fmi3UInt16, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetInt32, fmi3SetInt32TYPE, *const fmi3Int32, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetUInt32, fmi3SetUInt32TYPE, *const fmi3UInt32, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetUInt64, fmi3SetUInt64TYPE, *const fmi3UInt64, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetBoolean, fmi3SetBooleanTYPE, *const fmi3Boolean, SET);
+        $crate::export_fmi3!(@no_type $model, fmi3SetString, fmi3SetStringTYPE, *const fmi3String, SET);
 
         /// # Safety
         /// As the FMI standard requires of the importer.
@@ -935,7 +952,15 @@ macro_rules! export_fmi3 {
             _values: *mut fmi3Binary,
             _n_values: usize,
         ) -> fmi3Status {
-            unsafe { x::no_variables_of_type::<$model>(instance, "fmi3GetBinary", n_vrs, vrs) }
+            unsafe {
+                x::no_variables_of_type::<$model>(
+                    instance,
+                    "fmi3GetBinary",
+                    $crate::fmi::instance::allowed::GET,
+                    n_vrs,
+                    vrs,
+                )
+            }
         }
         check!(fmi3GetBinary, fmi3GetBinaryTYPE);
 
@@ -950,38 +975,23 @@ macro_rules! export_fmi3 {
             _values: *const fmi3Binary,
             _n_values: usize,
         ) -> fmi3Status {
-            unsafe { x::no_variables_of_type::<$model>(instance, "fmi3SetBinary", n_vrs, vrs) }
+            unsafe {
+                x::no_variables_of_type::<$model>(
+                    instance,
+                    "fmi3SetBinary",
+                    $crate::fmi::instance::allowed::SET,
+                    n_vrs,
+                    vrs,
+                )
+            }
         }
         check!(fmi3SetBinary, fmi3SetBinaryTYPE);
 
-        /// # Safety
-        /// As the FMI standard requires of the importer.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn fmi3GetClock(
-            instance: fmi3Instance,
-            vrs: *const fmi3ValueReference,
-            n_vrs: usize,
-            _values: *mut fmi3Clock,
-        ) -> fmi3Status {
-            unsafe { x::no_variables_of_type::<$model>(instance, "fmi3GetClock", n_vrs, vrs) }
-        }
-        check!(fmi3GetClock, fmi3GetClockTYPE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetClock, fmi3GetClockTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _values: *mut fmi3Clock), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetClock, fmi3SetClockTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _values: *const fmi3Clock), NO_CLOCKS);
 
-        /// # Safety
-        /// As the FMI standard requires of the importer.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn fmi3SetClock(
-            instance: fmi3Instance,
-            vrs: *const fmi3ValueReference,
-            n_vrs: usize,
-            _values: *const fmi3Clock,
-        ) -> fmi3Status {
-            unsafe { x::no_variables_of_type::<$model>(instance, "fmi3SetClock", n_vrs, vrs) }
-        }
-        check!(fmi3SetClock, fmi3SetClockTYPE);
-
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfVariableDependencies, fmi3GetNumberOfVariableDependenciesTYPE, (_vr: fmi3ValueReference, _n: *mut usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetVariableDependencies, fmi3GetVariableDependenciesTYPE, (_dependent: fmi3ValueReference, _element_indices_of_dependent: *mut usize, _independents: *mut fmi3ValueReference, _element_indices_of_independents: *mut usize, _dependency_kinds: *mut fmi3DependencyKind, _n: usize));
+        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfVariableDependencies, fmi3GetNumberOfVariableDependenciesTYPE, (_vr: fmi3ValueReference, _n: *mut usize), NO_DEPENDENCIES);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetVariableDependencies, fmi3GetVariableDependenciesTYPE, (_dependent: fmi3ValueReference, _element_indices_of_dependent: *mut usize, _independents: *mut fmi3ValueReference, _element_indices_of_independents: *mut usize, _dependency_kinds: *mut fmi3DependencyKind, _n: usize), NO_DEPENDENCIES);
 
         /// # Safety
         /// As the FMI standard requires of the importer.
@@ -1045,28 +1055,28 @@ macro_rules! export_fmi3 {
         }
         check!(fmi3DeserializeFMUState, fmi3DeserializeFMUStateTYPE);
 
-        $crate::export_fmi3!(@unsupported $model, fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE, (_unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetAdjointDerivative, fmi3GetAdjointDerivativeTYPE, (_unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetIntervalDecimal, fmi3GetIntervalDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetIntervalFraction, fmi3GetIntervalFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetShiftDecimal, fmi3GetShiftDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _shifts: *mut fmi3Float64));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetShiftFraction, fmi3GetShiftFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64));
-        $crate::export_fmi3!(@unsupported $model, fmi3SetIntervalDecimal, fmi3SetIntervalDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _intervals: *const fmi3Float64));
-        $crate::export_fmi3!(@unsupported $model, fmi3SetIntervalFraction, fmi3SetIntervalFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64));
-        $crate::export_fmi3!(@unsupported $model, fmi3SetShiftDecimal, fmi3SetShiftDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _shifts: *const fmi3Float64));
-        $crate::export_fmi3!(@unsupported $model, fmi3SetShiftFraction, fmi3SetShiftFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64));
-        $crate::export_fmi3!(@unsupported $model, fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE, (_discrete_states_need_update: *mut fmi3Boolean, _terminate_simulation: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean, _values_changed: *mut fmi3Boolean, _next_event_time_defined: *mut fmi3Boolean, _next_event_time: *mut fmi3Float64));
-        $crate::export_fmi3!(@unsupported $model, fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE, (_no_set_fmu_state_prior: fmi3Boolean, _enter_event_mode: *mut fmi3Boolean, _terminate_simulation: *mut fmi3Boolean));
-        $crate::export_fmi3!(@unsupported $model, fmi3SetTime, fmi3SetTimeTYPE, (_time: fmi3Float64));
-        $crate::export_fmi3!(@unsupported $model, fmi3SetContinuousStates, fmi3SetContinuousStatesTYPE, (_states: *const fmi3Float64, _n: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStateDerivativesTYPE, (_derivatives: *mut fmi3Float64, _n: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetEventIndicators, fmi3GetEventIndicatorsTYPE, (_indicators: *mut fmi3Float64, _n: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetContinuousStates, fmi3GetContinuousStatesTYPE, (_states: *mut fmi3Float64, _n: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNominalsOfContinuousStates, fmi3GetNominalsOfContinuousStatesTYPE, (_nominals: *mut fmi3Float64, _n: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE, (_n: *mut usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE, (_n: *mut usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3GetOutputDerivatives, fmi3GetOutputDerivativesTYPE, (_vrs: *const fmi3ValueReference, _n_vrs: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _n_values: usize));
-        $crate::export_fmi3!(@unsupported $model, fmi3ActivateModelPartition, fmi3ActivateModelPartitionTYPE, (_clock_reference: fmi3ValueReference, _activation_time: fmi3Float64));
+        $crate::export_fmi3!(@unsupported $model, fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE, (_unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize), NO_DIRECTIONAL_DERIVATIVES);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetAdjointDerivative, fmi3GetAdjointDerivativeTYPE, (_unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize), NO_ADJOINT_DERIVATIVES);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetIntervalDecimal, fmi3GetIntervalDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetIntervalFraction, fmi3GetIntervalFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetShiftDecimal, fmi3GetShiftDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _shifts: *mut fmi3Float64), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetShiftFraction, fmi3GetShiftFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetIntervalDecimal, fmi3SetIntervalDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _intervals: *const fmi3Float64), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetIntervalFraction, fmi3SetIntervalFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetShiftDecimal, fmi3SetShiftDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _shifts: *const fmi3Float64), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetShiftFraction, fmi3SetShiftFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64), NO_CLOCKS);
+        $crate::export_fmi3!(@unsupported $model, fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE, (_discrete_states_need_update: *mut fmi3Boolean, _terminate_simulation: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean, _values_changed: *mut fmi3Boolean, _next_event_time_defined: *mut fmi3Boolean, _next_event_time: *mut fmi3Float64), NO_EVENT_MODE);
+        $crate::export_fmi3!(@unsupported $model, fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE, (_no_set_fmu_state_prior: fmi3Boolean, _enter_event_mode: *mut fmi3Boolean, _terminate_simulation: *mut fmi3Boolean), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetTime, fmi3SetTimeTYPE, (_time: fmi3Float64), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3SetContinuousStates, fmi3SetContinuousStatesTYPE, (_states: *const fmi3Float64, _n: usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStateDerivativesTYPE, (_derivatives: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetEventIndicators, fmi3GetEventIndicatorsTYPE, (_indicators: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetContinuousStates, fmi3GetContinuousStatesTYPE, (_states: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetNominalsOfContinuousStates, fmi3GetNominalsOfContinuousStatesTYPE, (_nominals: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE, (_n: *mut usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE, (_n: *mut usize), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@unsupported $model, fmi3GetOutputDerivatives, fmi3GetOutputDerivativesTYPE, (_vrs: *const fmi3ValueReference, _n_vrs: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _n_values: usize), NO_OUTPUT_DERIVATIVES);
+        $crate::export_fmi3!(@unsupported $model, fmi3ActivateModelPartition, fmi3ActivateModelPartitionTYPE, (_clock_reference: fmi3ValueReference, _activation_time: fmi3Float64), SCHEDULED_EXECUTION);
 
         /// # Safety
         /// As the FMI standard requires of the importer.
@@ -1104,29 +1114,29 @@ macro_rules! export_fmi3 {
         }
         check!($name, $ty);
     };
-    (@unsupported $model:ty, $name:ident, $ty:ident, ()) => {
+    (@unsupported $model:ty, $name:ident, $ty:ident, (), $reason:ident) => {
         /// Not provided by this FMU: logs and returns fmi3Error.
         ///
         /// # Safety
         /// As the FMI standard requires of the importer.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(instance: fmi3Instance) -> fmi3Status {
-            unsafe { x::unsupported::<$model>(instance, stringify!($name)) }
+            unsafe { x::unsupported::<$model>(instance, stringify!($name), x::reason::$reason) }
         }
         check!($name, $ty);
     };
-    (@unsupported $model:ty, $name:ident, $ty:ident, ($($arg:ident: $arg_ty:ty),*)) => {
+    (@unsupported $model:ty, $name:ident, $ty:ident, ($($arg:ident: $arg_ty:ty),*), $reason:ident) => {
         /// Not provided by this FMU: logs and returns fmi3Error.
         ///
         /// # Safety
         /// As the FMI standard requires of the importer.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $arg_ty),*) -> fmi3Status {
-            unsafe { x::unsupported::<$model>(instance, stringify!($name)) }
+            unsafe { x::unsupported::<$model>(instance, stringify!($name), x::reason::$reason) }
         }
         check!($name, $ty);
     };
-    (@no_type $model:ty, $name:ident, $ty:ident, $values:ty) => {
+    (@no_type $model:ty, $name:ident, $ty:ident, $values:ty, $allowed:ident) => {
         /// This FMU has no variables of this type.
         ///
         /// # Safety
@@ -1139,7 +1149,15 @@ macro_rules! export_fmi3 {
             _values: $values,
             _n_values: usize,
         ) -> fmi3Status {
-            unsafe { x::no_variables_of_type::<$model>(instance, stringify!($name), n_vrs, vrs) }
+            unsafe {
+                x::no_variables_of_type::<$model>(
+                    instance,
+                    stringify!($name),
+                    $crate::fmi::instance::allowed::$allowed,
+                    n_vrs,
+                    vrs,
+                )
+            }
         }
         check!($name, $ty);
     };
@@ -1148,4 +1166,70 @@ macro_rules! export_fmi3 {
 /// The fmi-sys types the exported functions use, for [`export_fmi3!`].
 pub mod fmi_sys_types {
     pub use fmi_sys::fmi3::*;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::plant::{self, PlantModel};
+    use std::ptr::{null, null_mut};
+
+    /// A plant instance in Step Mode at t = 0, without a logger.
+    fn stepping() -> fmi3Instance {
+        let name = CString::new("export").unwrap();
+        let token = CString::new(plant::DESCRIPTION.instantiation_token).unwrap();
+        // SAFETY: valid strings, no callbacks; the instance is live until freed.
+        unsafe {
+            let i = instantiate_co_simulation::<PlantModel>(
+                name.as_ptr(),
+                token.as_ptr(),
+                false,
+                false,
+                null_mut(),
+                None,
+            );
+            assert!(!i.is_null());
+            let enter = enter_initialization_mode::<PlantModel>(i, false, 0.0, 0.0, false, 0.0);
+            assert_eq!(enter, fmi3Status_fmi3OK);
+            let exit = transition::<PlantModel>(
+                i,
+                "fmi3ExitInitializationMode",
+                Instance::exit_initialization_mode,
+            );
+            assert_eq!(exit, fmi3Status_fmi3OK);
+            i
+        }
+    }
+
+    #[test]
+    fn types_without_variables_follow_the_get_and_set_states() {
+        let i = stepping();
+        // SAFETY: a live instance; no value references.
+        unsafe {
+            let terminate = transition::<PlantModel>(i, "fmi3Terminate", Instance::terminate);
+            assert_eq!(terminate, fmi3Status_fmi3OK);
+            let get =
+                no_variables_of_type::<PlantModel>(i, "fmi3GetInt32", allowed::GET, 0, null());
+            assert_eq!(get, fmi3Status_fmi3OK, "fmi3Get* is allowed in Terminated");
+            let set =
+                no_variables_of_type::<PlantModel>(i, "fmi3SetInt32", allowed::SET, 0, null());
+            assert_eq!(set, fmi3Status_fmi3Error, "fmi3Set* is not");
+            free_instance::<PlantModel>(i);
+        }
+    }
+
+    #[test]
+    fn a_panic_is_fatal_and_only_free_instance_is_left() {
+        let i = stepping();
+        // SAFETY: a live instance.
+        unsafe {
+            let status = with::<PlantModel>(i, "fmi3DoStep", |_| panic!("a test panic"));
+            assert_eq!(status, fmi3Status_fmi3Fatal);
+            assert_eq!(state_of::<PlantModel>(i), Some(State::Broken));
+            let reset = transition::<PlantModel>(i, "fmi3Reset", Instance::reset);
+            assert_eq!(reset, fmi3Status_fmi3Fatal);
+            free_instance::<PlantModel>(i);
+            assert_eq!(state_of::<PlantModel>(i), None, "freed");
+        }
+    }
 }

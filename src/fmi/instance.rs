@@ -78,8 +78,6 @@ pub mod allowed {
     pub const GET: u8 = SETTABLE;
     /// fmi3Set*: further restricted by each variable's causality and variability.
     pub const SET: u8 = INSTANTIATED | INITIALIZATION | STEP;
-    /// Functions this FMU does not provide in any state.
-    pub const NONE: u8 = 0;
 }
 
 /// A message sink provided by the importer (see [`super::export`]).
@@ -223,11 +221,14 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// Reports an error: logged, and the instance goes to Terminated as the standard says.
+    /// After fmi3Fatal nothing is allowed any more: every error is fatal.
     pub fn error(&mut self, message: impl fmt::Display) -> Status {
-        self.log(Category::Error, &message.to_string());
-        if self.state != State::Broken {
-            self.state = State::Terminated;
+        if self.state == State::Broken {
+            self.log(Category::Fatal, &message.to_string());
+            return Status::Fatal;
         }
+        self.log(Category::Error, &message.to_string());
+        self.state = State::Terminated;
         Status::Error
     }
 
@@ -244,20 +245,20 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if self.state.bit() & allowed != 0 {
             return Ok(());
         }
-        let message = format!(
+        Err(self.error(format!(
             "{function}: illegal call sequence: not allowed in state {}",
             self.state.name()
-        );
-        Err(if self.state == State::Broken {
-            self.log(Category::Fatal, &message);
-            Status::Fatal
-        } else if allowed == allowed::NONE {
-            self.error(format!(
-                "{function}: not provided by this co-simulation FMU"
-            ))
-        } else {
-            self.error(message)
-        })
+        )))
+    }
+
+    /// A function this FMU provides in no state; `reason` says why (a capability flag or
+    /// the interface type it belongs to).
+    pub fn unsupported(&mut self, function: &str, reason: &str) -> Status {
+        self.trace(format_args!("{function}"));
+        self.error(format!(
+            "{function}: not provided by this co-simulation FMU ({reason}); called in state {}",
+            self.state.name()
+        ))
     }
 
     /// fmi3SetDebugLogging; `categories` None or empty: all of them.
@@ -828,6 +829,83 @@ mod tests {
             panic!("a wrong token must be refused");
         };
         assert!(message.contains("instantiationToken"), "{message}");
+    }
+
+    #[test]
+    fn unsupported_functions_are_errors_naming_the_reason_and_the_state() {
+        let (mut i, messages) = stepping();
+        assert_eq!(
+            i.unsupported("fmi3GetClock", "it has no Clock variables"),
+            Status::Error
+        );
+        let message = last(&messages);
+        assert!(
+            message.contains("fmi3GetClock")
+                && message.contains("no Clock variables")
+                && message.contains("StepMode"),
+            "{message}"
+        );
+        assert_eq!(i.state(), State::Terminated);
+    }
+
+    /// FMI 3.0, 2.3.1: after fmi3Fatal only fmi3FreeInstance is left; every other call
+    /// returns fmi3Fatal again, logged, and the state stays.
+    #[test]
+    fn after_fatal_every_call_is_fatal() {
+        let (mut i, messages) = stepping();
+        let saved = i.save().unwrap();
+        let bytes = i.serialize(&saved).unwrap();
+        assert_eq!(i.fatal("fmi3DoStep: internal error: test"), Status::Fatal);
+        let mut value = [0.0];
+        let mut choice = [0];
+        let statuses = [
+            (
+                "fmi3EnterInitializationMode",
+                i.enter_initialization_mode(None, 0.0, None),
+            ),
+            ("fmi3ExitInitializationMode", i.exit_initialization_mode()),
+            ("fmi3Terminate", i.terminate()),
+            ("fmi3Reset", i.reset()),
+            ("fmi3GetFloat64", i.get_float64(&[plant::ANGLE], &mut value)),
+            ("fmi3SetFloat64", i.set_float64(&[plant::U1], &[0.5])),
+            (
+                "fmi3GetInt64",
+                i.get_int64(&[plant::FORMULATION_VR], &mut choice),
+            ),
+            ("fmi3SetInt64", i.set_int64(&[plant::FORMULATION_VR], &[1])),
+            ("fmi3DoStep", i.do_step(0.0, 1e-3).0),
+            ("fmi3GetFMUState", i.save().err().unwrap_or(Status::Ok)),
+            ("fmi3SetFMUState", i.restore(&saved)),
+            (
+                "fmi3SerializeFMUState",
+                i.serialize(&saved).err().unwrap_or(Status::Ok),
+            ),
+            (
+                "fmi3DeserializeFMUState",
+                i.deserialize(&bytes).err().unwrap_or(Status::Ok),
+            ),
+            (
+                "fmi3SetDebugLogging",
+                i.check("fmi3SetDebugLogging", allowed::SETTABLE)
+                    .err()
+                    .unwrap_or(Status::Ok),
+            ),
+            (
+                "fmi3GetClock",
+                i.unsupported("fmi3GetClock", "it has no Clock variables"),
+            ),
+        ];
+        for (function, status) in statuses {
+            assert_eq!(status, Status::Fatal, "{function} after fmi3Fatal");
+            let logged = messages.borrow().iter().any(|(s, _, m)| {
+                *s == Status::Fatal && m.contains(function) && m.contains("after fmi3Fatal")
+            });
+            assert!(
+                logged,
+                "{function}: no fatal message naming it and the state"
+            );
+        }
+        assert_eq!(i.state(), State::Broken);
     }
 
     #[test]
