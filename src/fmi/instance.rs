@@ -458,10 +458,12 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return status;
         }
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            if let Err(status) = self.variable(F, vr, true) {
-                return status;
-            }
-            *value = self.model.float64(vr);
+            *value = match self.variable(F, vr, true) {
+                // The instance keeps the time (fmi3EnterInitializationMode, fmi3DoStep).
+                Ok(v) if v.causality == Causality::Independent => self.time,
+                Ok(_) => self.model.float64(vr),
+                Err(status) => return status,
+            };
         }
         Status::Ok
     }
@@ -780,6 +782,7 @@ impl Log for Buffer {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::lqr::{self, LqrModel};
     use crate::fmi::plant::{self, PlantModel};
     use std::rc::Rc;
 
@@ -906,6 +909,25 @@ mod tests {
             );
         }
         assert_eq!(i.state(), State::Broken);
+    }
+
+    #[test]
+    fn the_independent_variable_reads_the_instance_time_on_both_fmus() {
+        fn time_of<M: Model>(token: &str, time_vr: u32) {
+            let mut i = Instance::<M, Recorder>::new("t", token, false, Recorder::default())
+                .map_err(|(_, message)| message)
+                .unwrap();
+            let mut t = [f64::NAN];
+            assert_eq!(i.enter_initialization_mode(None, 2.5, None), Status::Ok);
+            assert_eq!(i.get_float64(&[time_vr], &mut t), Status::Ok);
+            assert_eq!(t, [2.5], "the start time");
+            assert_eq!(i.exit_initialization_mode(), Status::Ok);
+            assert_eq!(i.do_step(2.5, 0.25).0, Status::Ok);
+            assert_eq!(i.get_float64(&[time_vr], &mut t), Status::Ok);
+            assert_eq!(t, [2.75], "the end of the step");
+        }
+        time_of::<PlantModel>(plant::DESCRIPTION.instantiation_token, plant::TIME);
+        time_of::<LqrModel>(lqr::DESCRIPTION.instantiation_token, lqr::TIME);
     }
 
     #[test]

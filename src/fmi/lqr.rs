@@ -446,7 +446,6 @@ impl Model for LqrModel {
     fn float64(&self, vr: u32) -> f64 {
         let lin = &self.design.linearization;
         match vr {
-            TIME => 0.0,
             U1 | U2 => self.excitation()[(vr - U1) as usize],
             600..=615 => {
                 let k = (vr - GAIN) as usize;

@@ -48,7 +48,8 @@ pub trait Model: Clone {
     /// A model with every variable at its start value.
     fn new() -> Self;
 
-    /// The value of a Float64 variable.
+    /// The value of a Float64 variable other than the independent one (time), which the
+    /// instance answers itself.
     fn float64(&self, vr: u32) -> f64;
 
     fn set_float64(&mut self, vr: u32, value: f64);

@@ -1040,7 +1040,6 @@ impl Model for PlantModel {
 
     fn float64(&self, vr: u32) -> f64 {
         match vr {
-            TIME => self.plant.time(),
             HOLDING_U1 | HOLDING_U2 => self.holding[(vr - HOLDING_U1) as usize],
             11..=32 => self.output(vr),
             _ => self.store.value(vr),
