@@ -127,8 +127,9 @@ pub struct SavedState<M> {
 
 /// Header of a serialized FMU state.
 const MAGIC: &[u8; 8] = b"FOREARM\0";
-/// Version of the serialized format; a blob of another version is rejected.
-const FORMAT_VERSION: u8 = 1;
+/// Version of the serialized format; a blob of another version is rejected. Version 2: the
+/// controller's state holds the parameters of its design too.
+const FORMAT_VERSION: u8 = 2;
 
 /// An instance of the FMU whose model is `M`.
 pub struct Instance<M: Model, S: Sink> {

@@ -11,8 +11,9 @@ use super::store::Store;
 use super::units as q;
 use super::{Category, Log, Model, StepFailure};
 use crate::codec::{Reader, Writer};
-use crate::control::lqr::{Design, InputWeights, Limits, Strategy, design};
+use crate::control::lqr::{Design, DesignError, InputWeights, Limits, Strategy, design};
 use crate::sensors::SIGNAL_DESCRIPTIONS;
+use nalgebra::SVector;
 
 pub const STRATEGY: Enumeration = Enumeration {
     name: "Strategy",
@@ -366,11 +367,17 @@ pub static DESCRIPTION: Description = Description {
     default_experiment: (0.0, 3.0, 0.001),
 };
 
+/// The stored parameters and signals.
+type Values = Store<{ VARIABLES.len() }, { CHOICES.len() }>;
+
 /// The controller model behind the FMU.
 #[derive(Debug, Clone)]
 pub struct LqrModel {
     /// The parameters and the signals.
-    store: Store<{ VARIABLES.len() }, { CHOICES.len() }>,
+    store: Values,
+    /// The values `design` was made from (the store at the last successful design): the
+    /// excitations follow them until the next design, whatever was set since.
+    designed_for: Values,
     design: Design,
 }
 
@@ -380,51 +387,63 @@ const CHOICES: [u32; 3] = [
     MODEL_OPTIONS[1].value_reference,
 ];
 
+fn strategy(values: &Values) -> Strategy {
+    match values.choice(STRATEGY_VR) {
+        1 => Strategy::JointPosition,
+        2 => Strategy::MuscleLength,
+        _ => Strategy::FullState,
+    }
+}
+
+fn limits(values: &Values) -> Limits {
+    Limits {
+        min: values.value(U_MIN),
+        max: values.value(U_MAX),
+    }
+}
+
+/// The design `values` call for; the error names the parameters at fault.
+fn design_for(values: &Values) -> Result<Design, String> {
+    let params = values.params();
+    params.validate().map_err(|e| e.to_string())?;
+    let limits = limits(values);
+    if limits.min > limits.max {
+        return Err(format!(
+            "u_min = {} is above u_max = {}",
+            limits.min, limits.max
+        ));
+    }
+    let weights = InputWeights {
+        r: values.value(R),
+        r1: values.value(R1),
+        r2: values.value(R2),
+    };
+    let angle = values.value(OPERATING_ANGLE);
+    design(&params, angle, strategy(values), weights).map_err(|e| match e {
+        DesignError::OperatingPoint(_) => format!("operating_angle = {angle} rad: {e}"),
+        _ => e.to_string(),
+    })
+}
+
 impl LqrModel {
-    fn strategy(&self) -> Strategy {
-        match self.store.choice(STRATEGY_VR) {
-            1 => Strategy::JointPosition,
-            2 => Strategy::MuscleLength,
-            _ => Strategy::FullState,
-        }
-    }
-
-    fn limits(&self) -> Limits {
-        Limits {
-            min: self.store.value(U_MIN),
-            max: self.store.value(U_MAX),
-        }
-    }
-
-    /// The design the parameters call for.
-    fn redesign(&self) -> Result<Design, String> {
-        let params = self.store.params();
-        params.validate().map_err(|e| e.to_string())?;
-        let limits = self.limits();
-        if limits.min > limits.max {
-            return Err(format!(
-                "u_min = {} is above u_max = {}",
-                limits.min, limits.max
-            ));
-        }
-        let weights = InputWeights {
-            r: self.store.value(R),
-            r1: self.store.value(R1),
-            r2: self.store.value(R2),
-        };
-        design(
-            &params,
-            self.store.value(OPERATING_ANGLE),
-            self.strategy(),
-            weights,
-        )
-        .map_err(|e| e.to_string())
-    }
-
+    /// u = un − K (C⁻¹y − xn) within [u_min, u_max] of the design. Signals so large that
+    /// K (x̂ − xn) overflows saturate: the law is evaluated on the deviation scaled to at
+    /// most 1 and scaled back, which gives ±∞ at worst, never NaN.
     fn excitation(&self) -> [f64; 2] {
         let y: [f64; 8] = std::array::from_fn(|k| self.store.value(Y1 + k as u32));
-        self.design
-            .control(&self.design.reconstruct(&y), self.limits())
+        let limits = limits(&self.designed_for);
+        let u = self.design.control(&self.design.reconstruct(&y), limits);
+        if u.iter().all(|u| u.is_finite()) {
+            return u;
+        }
+        let lin = &self.design.linearization;
+        let yn = lin.c * SVector::from(lin.x);
+        // Halves, so that the deviation itself cannot overflow.
+        let half: [f64; 8] = std::array::from_fn(|k| y[k] / 2.0 - yn[k] / 2.0);
+        let scale = half.iter().fold(0.0_f64, |m, e| m.max(e.abs()));
+        let direction =
+            self.design.gain * SVector::from(self.design.reconstruct(&half.map(|e| e / scale)));
+        [0, 1].map(|i| (lin.u[i] - direction[i] * (2.0 * scale)).clamp(limits.min, limits.max))
     }
 }
 
@@ -434,11 +453,11 @@ impl Model for LqrModel {
     }
 
     fn new() -> Self {
-        let params = crate::params::Params::default();
-        let design = design(&params, 0.0, Strategy::FullState, InputWeights::default())
-            .expect("the default design exists");
+        let store = Store::new(&VARIABLES, CHOICES);
+        let design = design_for(&store).expect("the default design exists");
         Self {
-            store: Store::new(&VARIABLES, CHOICES),
+            designed_for: store.clone(),
+            store,
             design,
         }
     }
@@ -470,12 +489,13 @@ impl Model for LqrModel {
     }
 
     fn initialize(&mut self, _start_time: f64, log: &dyn Log) -> Result<(), String> {
-        self.design = self.redesign()?;
+        self.design = design_for(&self.store)?;
+        self.designed_for = self.store.clone();
         log.log(
             Category::Events,
             &format!(
                 "designed the {} LQR at θn = {} rad, r = {}: closed-loop spectral abscissa {}",
-                self.strategy().name(),
+                strategy(&self.store).name(),
                 self.store.value(OPERATING_ANGLE),
                 self.store.value(R),
                 self.design.closed_loop_abscissa
@@ -490,23 +510,26 @@ impl Model for LqrModel {
     }
 
     fn encode(&self, out: &mut Vec<u8>) {
-        self.store.encode(&mut Writer(out));
+        let mut w = Writer(out);
+        self.store.encode(&mut w);
+        self.designed_for.encode(&mut w);
     }
 
     fn decode(bytes: &[u8]) -> Result<Self, String> {
         let mut r = Reader::new(bytes);
-        let store = Store::new(&VARIABLES, CHOICES)
-            .decode(&mut r)
-            .map_err(|e| format!("malformed controller state: {e}"))?;
-        r.finish()
-            .map_err(|e| format!("malformed controller state: {}", e.0))?;
-        let mut model = Self::new();
-        model.store = store;
-        // The design is a function of the parameters: recompute it.
-        model.design = model
-            .redesign()
-            .map_err(|e| format!("the saved parameters admit no design: {e}"))?;
-        Ok(model)
+        let empty = Store::new(&VARIABLES, CHOICES);
+        let malformed = |e: String| format!("malformed controller state: {e}");
+        let store = empty.decode(&mut r).map_err(malformed)?;
+        let designed_for = empty.decode(&mut r).map_err(malformed)?;
+        r.finish().map_err(|e| malformed(e.0.to_string()))?;
+        // The design is a function of its parameters: recompute it.
+        let design = design_for(&designed_for)
+            .map_err(|e| format!("the saved design parameters admit no design: {e}"))?;
+        Ok(Self {
+            store,
+            designed_for,
+            design,
+        })
     }
 }
 
@@ -538,6 +561,54 @@ mod tests {
         let copy = LqrModel::decode(&bytes).unwrap();
         assert_eq!(copy.design, model.design);
         assert!(LqrModel::decode(&bytes[..bytes.len() - 1]).is_err());
+    }
+
+    #[test]
+    fn limits_set_after_the_design_wait_for_the_next_design() {
+        let mut model = LqrModel::new();
+        // Inside their ranges, but crossed: no design takes them; reading must not panic.
+        model.set_float64(U_MIN, 1.0);
+        model.set_float64(U_MAX, 0.0);
+        let u = model.excitation();
+        assert!(u.iter().all(|u| (0.0..=1.0).contains(u)), "{u:?}");
+        let error = model.initialize(0.0, &crate::fmi::Quiet).unwrap_err();
+        assert!(error.contains("u_min = 1 is above u_max = 0"), "{error}");
+        assert_eq!(model.excitation(), u, "the last good design still acts");
+    }
+
+    #[test]
+    fn absurd_signals_saturate_instead_of_giving_nan() {
+        for (k, y) in [
+            (1, f64::MAX),
+            (1, -f64::MAX),
+            (2, f64::MAX),
+            (7, -f64::MAX),
+            (0, 1e300),
+        ] {
+            let mut model = LqrModel::new();
+            model.set_float64(Y1 + k, y);
+            let u = model.excitation();
+            assert!(
+                u.iter().all(|u| (0.0..=1.0).contains(u)),
+                "y{} = {y}: {u:?}",
+                k + 1
+            );
+        }
+    }
+
+    #[test]
+    fn a_state_saved_before_a_failing_design_decodes() {
+        let mut model = LqrModel::new();
+        model.set_float64(OPERATING_ANGLE, 1.5);
+        let mut bytes = Vec::new();
+        model.encode(&mut bytes);
+        let mut copy = LqrModel::decode(&bytes).unwrap();
+        assert_eq!(copy.design, model.design, "the design it had");
+        let error = copy.initialize(0.0, &crate::fmi::Quiet).unwrap_err();
+        assert!(
+            error.contains("operating_angle = 1.5 rad") && error.contains("cannot hold"),
+            "{error}"
+        );
     }
 
     #[test]
