@@ -473,19 +473,8 @@ pub unsafe fn set_int64<M: Model>(
     }
 }
 
-/// Writes `value` where `pointer` points, if it is not null.
-///
 /// # Safety
-/// A non-null `pointer` is valid for writes.
-unsafe fn put<T>(pointer: *mut T, value: T) {
-    if !pointer.is_null() {
-        // SAFETY: as this function's contract.
-        unsafe { pointer.write(value) }
-    }
-}
-
-/// # Safety
-/// As [`handle`]; the out-pointers are null or writable.
+/// As [`handle`]; the out-pointers are null (refused) or writable.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
     instance: fmi3Instance,
@@ -499,13 +488,27 @@ pub unsafe fn do_step<M: Model>(
     // SAFETY: as this function's contract.
     unsafe {
         with::<M>(instance, "fmi3DoStep", |h| {
+            let outputs = [
+                ("eventHandlingNeeded", event_handling_needed.is_null()),
+                ("terminateSimulation", terminate_simulation.is_null()),
+                ("earlyReturn", early_return.is_null()),
+                ("lastSuccessfulTime", last_successful_time.is_null()),
+            ];
+            if let Some((name, _)) = outputs.iter().find(|(_, null)| *null) {
+                return h.instance.error(format!(
+                    "fmi3DoStep: {name} is null: the standard requires all four output \
+                     arguments (eventHandlingNeeded, terminateSimulation, earlyReturn, \
+                     lastSuccessfulTime)"
+                ));
+            }
             let (status, reached) = h
                 .instance
                 .do_step(current_communication_point, communication_step_size);
-            put(event_handling_needed, false);
-            put(terminate_simulation, false);
-            put(early_return, false);
-            put(last_successful_time, reached);
+            // Checked above: none is null.
+            *event_handling_needed = false;
+            *terminate_simulation = false;
+            *early_return = false;
+            *last_successful_time = reached;
             status
         })
     }
@@ -677,9 +680,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                     out.copy_from_slice(&data);
                     Status::Ok
                 }
-                _ => h.instance.error(format!(
+                Some(_) => h.instance.error(format!(
                     "fmi3SerializeFMUState: the buffer holds {size} bytes, the state needs {}",
                     data.len()
+                )),
+                None => h.instance.error(format!(
+                    "fmi3SerializeFMUState: serializedState is null (size = {size})"
                 )),
             }
         })
@@ -1198,6 +1204,49 @@ mod tests {
             );
             assert_eq!(exit, fmi3Status_fmi3OK);
             i
+        }
+    }
+
+    /// The instance's time, read through fmi3GetFloat64.
+    fn time(i: fmi3Instance) -> f64 {
+        let mut t = f64::NAN;
+        // SAFETY: a live instance; one value reference, one value.
+        let status = unsafe { get_float64::<PlantModel>(i, &plant::TIME, 1, &mut t, 1) };
+        assert_eq!(status, fmi3Status_fmi3OK);
+        t
+    }
+
+    #[test]
+    fn do_step_refuses_null_output_arguments_before_stepping() {
+        for null_argument in 0..4 {
+            let i = stepping();
+            let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+            let pick = |k: usize, p: *mut bool| if k == null_argument { null_mut() } else { p };
+            // SAFETY: a live instance; each output is writable or null.
+            let status = unsafe {
+                do_step::<PlantModel>(
+                    i,
+                    0.0,
+                    1e-3,
+                    pick(0, &mut event),
+                    pick(1, &mut terminate),
+                    pick(2, &mut early),
+                    if null_argument == 3 {
+                        null_mut()
+                    } else {
+                        &mut last
+                    },
+                )
+            };
+            assert_eq!(status, fmi3Status_fmi3Error, "output {null_argument} null");
+            // SAFETY: still live.
+            assert_eq!(
+                unsafe { state_of::<PlantModel>(i) },
+                Some(State::Terminated)
+            );
+            assert_eq!(time(i), 0.0, "no step was taken");
+            // SAFETY: live, freed once.
+            unsafe { free_instance::<PlantModel>(i) };
         }
     }
 

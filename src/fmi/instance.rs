@@ -146,11 +146,11 @@ pub struct Instance<M: Model, S: Sink> {
     initialized: bool,
 }
 
-/// The variable's kind, for messages.
+/// The variable's type, for messages.
 fn kind_name(kind: &Kind) -> &'static str {
     match kind {
         Kind::Float64 { .. } => "Float64",
-        Kind::Enumeration { .. } => "Enumeration",
+        Kind::Enumeration { .. } => "Enumeration (accessed as Int64)",
     }
 }
 
@@ -159,10 +159,13 @@ impl<M: Model, S: Sink> Instance<M, S> {
     /// log through the importer's callback.
     pub fn new(name: &str, token: &str, logging_on: bool, sink: S) -> Result<Self, (S, String)> {
         let expected = M::description().instantiation_token;
-        if name.is_empty() {
+        if name.trim().is_empty() {
             return Err((
                 sink,
-                "fmi3InstantiateCoSimulation: instanceName is empty".into(),
+                format!(
+                    "fmi3InstantiateCoSimulation: instanceName {name:?} is empty or white space \
+                     (FMI 3.0 requires a character that is not white space)"
+                ),
             ));
         }
         if token != expected {
@@ -301,7 +304,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
             && (stop.is_nan() || stop < start_time)
         {
             return self.error(format!(
-                "fmi3EnterInitializationMode: stopTime = {stop} is before startTime = {start_time}"
+                "fmi3EnterInitializationMode: stopTime = {stop} must be a number not before \
+                 startTime = {start_time}"
             ));
         }
         if let Some(tolerance) = tolerance {
@@ -382,7 +386,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         let is_float = matches!(v.kind, Kind::Float64 { .. });
         if is_float != float {
             return Err(self.error(format!(
-                "{function}: {} (value reference {vr}) is an {} variable",
+                "{function}: {} (value reference {vr}) is of type {}",
                 v.name,
                 kind_name(&v.kind)
             )));
@@ -833,6 +837,19 @@ mod tests {
             panic!("a wrong token must be refused");
         };
         assert!(message.contains("instantiationToken"), "{message}");
+    }
+
+    #[test]
+    fn a_blank_instance_name_is_refused() {
+        for name in ["", " \t "] {
+            let token = plant::DESCRIPTION.instantiation_token;
+            let Err((_, message)) =
+                Instance::<PlantModel, _>::new(name, token, false, Recorder::default())
+            else {
+                panic!("the instance name {name:?} must be refused");
+            };
+            assert!(message.contains("instanceName"), "{message}");
+        }
     }
 
     #[test]

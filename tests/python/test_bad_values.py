@@ -1,0 +1,693 @@
+"""Bad values and arguments for both FMUs, generated from their model descriptions.
+
+Every Float64 input and parameter gets NaN, ±Inf, values outside its range and absurd
+values inside it; every Enumeration values that are no item; the get and set functions get
+counts that do not match, unknown value references and NULL pointers; fmi3DoStep gets
+communication points off the instance's time and step sizes of 0, −1, 1e-12 and 1e6 s.
+
+The statuses expected (FMI 3.0.2, docs/2_2_common_mechanisms.adoc, "Status Returned by
+Functions" and "Handling min/max Range Violations", and the model descriptions):
+- illegal arguments (NaN, infinities, NULL where a pointer is required, unknown value
+  references, count mismatches, a parameter outside its range) are fmi3Error: "When
+  detecting illegal arguments ... the FMU must return fmi3Error"; the FMU then is in
+  Terminated (2.3.1);
+- an input outside its range is clamped with fmi3Warning, as its description in the model
+  description says;
+- a step the integrator cannot make is fmi3Discard, with the FMU "in the same state as
+  before the call".
+Each non-OK status comes with a logged message that names the variable (or argument) and
+the value. After every rejected call all Float64 variables read as before, bit for bit, and
+none is NaN or infinite.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from ctypes import _Pointer, byref, c_bool, c_char_p, c_double, c_int64, c_size_t, c_uint8, c_uint32, c_void_p
+from decimal import Decimal
+
+import pytest
+
+import fmi3_raw as raw
+from fmi3_raw import DISCARD, ERROR, OK, STATUS_NAMES, WARNING, array
+
+pytestmark = pytest.mark.rust
+
+STEP = 1e-3
+FMUS = ["plant", "lqr"]
+
+
+def rust_display(x: float) -> str:
+    """``x`` as Rust's ``{}`` prints an f64 (the FMUs' messages): NaN, inf, shortest digits
+    without exponent."""
+    if math.isnan(x):
+        return "NaN"
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    text = format(Decimal(repr(x)), "f")
+    return text.rstrip("0").rstrip(".") if "." in text else text
+
+
+def stepping(fmu: raw.Fmu, name: str = "bad") -> raw.RawInstance:
+    """A new instance in Step Mode at t = STEP (one step taken)."""
+    i = fmu.new(name=name)
+    i.initialize()
+    assert i.do_step(0.0, STEP)[0] == OK, i.messages
+    return i
+
+
+def unchanged(i: raw.RawInstance, before: dict, what: str) -> list[str]:
+    """Problems if any Float64 value differs from ``before`` or is not finite."""
+    after = i.snapshot()
+    problems = [f"{what}: {n} is {v!r}" for n, v in raw.non_finite(after).items()]
+    changed = {n: (before[n], after[n]) for n in before if raw.bits([before[n]]) != raw.bits([after[n]])}
+    if changed:
+        problems.append(f"{what}: values changed: {changed}")
+    return problems
+
+
+def settable(fmu: raw.Fmu):
+    """The Float64 inputs and parameters."""
+    return [v for v in fmu.float64() if v.causality in ("input", "parameter")]
+
+
+def reach(fmu: raw.Fmu, v) -> raw.RawInstance:
+    """Inputs are set in Step Mode, parameters (all fixed) in Instantiated."""
+    return stepping(fmu) if v.causality == "input" else fmu.new(name="bad")
+
+
+def bounds(v) -> tuple[float | None, float | None]:
+    return (
+        None if v.min is None else float(v.min),
+        None if v.max is None else float(v.max),
+    )
+
+
+def expect_rejected(i, status, before, what, *parts) -> list[str]:
+    """fmi3Error with a message containing ``parts``, and nothing changed."""
+    problems = []
+    if status != ERROR:
+        problems.append(f"{what}: expected Error, got {STATUS_NAMES[status]}")
+    elif not i.logged(*parts, status=ERROR):
+        problems.append(f"{what}: no error message with {parts}: {i.messages[-2:]}")
+    return problems + unchanged(i, before, what)
+
+
+# --- Float64 values ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_non_finite_values_are_errors(raw_fmus, name):
+    """NaN, +Inf and −Inf for every Float64 input and parameter: fmi3Error naming the
+    variable and the value; no value changes."""
+    fmu = raw_fmus[name]
+    problems, cases = [], 0
+    for v in settable(fmu):
+        for x in (math.nan, math.inf, -math.inf):
+            cases += 1
+            i = reach(fmu, v)
+            before = i.snapshot()
+            status = i.set_float64([v.valueReference], [x])
+            problems += expect_rejected(
+                i, status, before, f"{v.name} = {x}", f"{v.name} = {rust_display(x)}", "not finite"
+            )
+            i.free()
+    assert cases == 3 * len(settable(fmu))
+    assert problems == [], "\n".join(problems)
+
+
+def _outside(v) -> list[float]:
+    """Values just and far outside the range of ``v``."""
+    lo, hi = bounds(v)
+    values = []
+    if lo is not None:
+        values += [lo - max(1.0, abs(lo)) * 1e-6, -1e300]
+    if hi is not None:
+        values += [hi + max(1.0, abs(hi)) * 1e-6, 1e300]
+    return values
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_parameters_outside_their_range_are_errors(raw_fmus, name):
+    """Every parameter just and far below its min and above its max: fmi3Error naming the
+    variable, the value and the range; no value changes."""
+    fmu = raw_fmus[name]
+    problems, cases = [], 0
+    for v in fmu.float64("parameter"):
+        lo, hi = bounds(v)
+        assert lo is not None and hi is not None, f"{v.name} has no range"
+        for x in _outside(v):
+            cases += 1
+            i = fmu.new(name="bad")
+            before = i.snapshot()
+            status = i.set_float64([v.valueReference], [x])
+            problems += expect_rejected(
+                i, status, before, f"{v.name} = {x}",
+                f"{v.name} = {rust_display(x)} is outside its range [{rust_display(lo)}, {rust_display(hi)}]",
+            )
+            i.free()
+    assert cases == 4 * len(fmu.float64("parameter"))
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_inputs_outside_their_range_are_clamped_with_a_warning(raw_fmus, name):
+    """Every input with a range, just and far outside it, in Step Mode: fmi3Warning naming
+    the variable and the value, and the input acts as the nearest bound (as the model
+    description says), read back after the next step."""
+    fmu = raw_fmus[name]
+    if not any(_outside(v) for v in fmu.float64("input")):
+        pytest.skip(f"the {name} FMU has no input with a range")
+    problems, cases = [], 0
+    for v in fmu.float64("input"):
+        lo, hi = bounds(v)
+        for x in _outside(v):
+            cases += 1
+            i = stepping(fmu)
+            status = i.set_float64([v.valueReference], [x])
+            bound = lo if x < lo else hi
+            if status != WARNING:
+                problems.append(f"{v.name} = {x}: expected Warning, got {STATUS_NAMES[status]}")
+            elif not i.logged(
+                f"{v.name} = {rust_display(x)}", f"clamped to {rust_display(bound)}", status=WARNING
+            ):
+                problems.append(f"{v.name} = {x}: no warning naming it: {i.messages[-2:]}")
+            step_status, _ = i.do_step(STEP, STEP)
+            if step_status != OK:
+                problems.append(f"{v.name} = {x}: the step after returned {STATUS_NAMES[step_status]}")
+            elif i.get([v.name]) != [bound]:
+                problems.append(f"{v.name} = {x}: reads {i.get([v.name])}, expected the bound {bound}")
+            problems += [f"{v.name} = {x}: {n} = {y}" for n, y in raw.non_finite(i.snapshot()).items()]
+            i.free()
+    assert cases == sum(len(_outside(v)) for v in fmu.float64("input"))
+    assert problems == [], "\n".join(problems)
+
+
+#: Absurd finite values for the variables without a range.
+UNBOUNDED_VALUES = (1e300, -1e300, 1.7976931348623157e308, -1.7976931348623157e308, 5e-324)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_absurd_inputs_without_a_range_give_finite_outputs_or_a_discard(raw_fmus, name):
+    """Inputs without min/max (the plant's external_moment, the controller's y1 … y8) at
+    ±1e300, ±DBL_MAX and the smallest subnormal: the set is accepted; the step after it
+    either succeeds with every value finite (the controller's excitations inside
+    [u_min, u_max]) or is discarded with a message naming the input and its value, the
+    state as before the step."""
+    fmu = raw_fmus[name]
+    problems, cases = [], 0
+    for v in fmu.float64("input"):
+        if bounds(v) != (None, None):
+            continue
+        for x in UNBOUNDED_VALUES:
+            cases += 1
+            i = stepping(fmu)
+            what = f"{v.name} = {x}"
+            status = i.set_float64([v.valueReference], [x])
+            if status != OK:
+                problems.append(f"{what}: set returned {STATUS_NAMES[status]}: {i.messages[-1:]}")
+                continue
+            state_status, state = i.get_state()
+            assert state_status == OK
+            status, last = i.do_step(STEP, STEP)
+            if status == DISCARD:
+                if not i.logged(f"{v.name} = {rust_display(x)}", status=DISCARD):
+                    problems.append(f"{what}: discarded without naming the input: {i.messages[-1:]}")
+                # The values before the step: those of the saved state.
+                current = i.snapshot()
+                assert i.call("fmi3SetFMUState", state) == OK
+                problems += unchanged(i, current, f"{what}, discarded")
+            elif status != OK:
+                problems.append(f"{what}: step returned {STATUS_NAMES[status]}: {i.messages[-1:]}")
+            else:
+                values = i.snapshot()
+                problems += [f"{what}: {n} = {value}" for n, value in raw.non_finite(values).items()]
+                if name == "lqr":
+                    for u in ("u1", "u2"):
+                        if not values["u_min"] <= values[u] <= values["u_max"]:
+                            problems.append(f"{what}: {u} = {values[u]} outside [u_min, u_max]")
+            i.free()
+    assert cases > 0, "no input without a range"
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_every_parameter_at_its_bounds_fails_cleanly_or_runs_finite(raw_fmus, name):
+    """Every parameter at its min and at its max (inside its range, often absurd: no mass,
+    50 kg forearms, 1e5 N muscles): the set is accepted; initialisation either succeeds or
+    is fmi3Error with a message; then 20 steps of 1 ms with full biceps excitation either
+    succeed or are discarded with a message; every value stays finite throughout."""
+    fmu = raw_fmus[name]
+    excite = {"u1": 1.0} if name == "plant" else {"y1": 0.1}
+    problems, cases, outcomes = [], 0, {"init error": 0, "discard": 0, "ran": 0}
+    for v in fmu.float64("parameter"):
+        for x in bounds(v):
+            cases += 1
+            what = f"{v.name} = {x}"
+            i = fmu.new(name="bound")
+            if i.set_float64([v.valueReference], [x]) != OK:
+                problems.append(f"{what}: set rejected a value inside the range: {i.messages[-1:]}")
+                continue
+            i.enter_initialization_mode()
+            before = len(i.messages)
+            if i.call("fmi3ExitInitializationMode") != OK:
+                outcomes["init error"] += 1
+                if not i.logged("fmi3ExitInitializationMode", status=ERROR, since=before):
+                    problems.append(f"{what}: initialisation failed without a message")
+                problems += [f"{what}: {n} = {value} after a failed initialisation"
+                             for n, value in raw.non_finite(i.snapshot()).items()]
+                i.free()
+                continue
+            i.set(excite)
+            t, status = 0.0, OK
+            for _ in range(20):
+                status, last = i.do_step(t, STEP)
+                if status != OK:
+                    break
+                t = last
+            if status == DISCARD:
+                outcomes["discard"] += 1
+                if not i.logged("fmi3DoStep", "discarded", status=DISCARD):
+                    problems.append(f"{what}: discarded without a message")
+            elif status != OK:
+                problems.append(f"{what}: step returned {STATUS_NAMES[status]}: {i.messages[-1:]}")
+            else:
+                outcomes["ran"] += 1
+            problems += [f"{what}: {n} = {value}" for n, value in raw.non_finite(i.snapshot()).items()]
+            i.free()
+    print(f"\n{name}: {cases} parameter bounds: {outcomes}")
+    assert cases == 2 * len(fmu.float64("parameter"))
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_enumeration_values_that_are_no_item_are_errors(raw_fmus, name):
+    """0, −1, one past the last item and the int64 extremes for every Enumeration: fmi3Error
+    naming the variable and the value; no value changes."""
+    fmu = raw_fmus[name]
+    problems, cases = [], 0
+    for v in fmu.enumerations():
+        items = len(v.declaredType.items)
+        for x in (0, -1, items + 1, 2**63 - 1, -(2**63)):
+            cases += 1
+            i = fmu.new(name="bad")
+            before = i.snapshot()
+            _, choices_before = i.get_int64([v.valueReference])
+            status = i.set_int64([v.valueReference], [x])
+            what = f"{v.name} = {x}"
+            problems += expect_rejected(i, status, before, what, what, "is not an item")
+            if i.get_int64([v.valueReference])[1] != choices_before:
+                problems.append(f"{v.name} = {x}: the enumeration changed")
+            i.free()
+    assert cases == 5 * len(fmu.enumerations())
+    assert problems == [], "\n".join(problems)
+
+
+# --- Counts and value references ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_counts_that_do_not_match_are_errors(raw_fmus, name):
+    """nValues one less and one more than nValueReferences (and nValues > 0 with no value
+    reference), for fmi3Get/SetFloat64 and fmi3Get/SetInt64: fmi3Error naming the counts;
+    nothing written past nValues, nothing set."""
+    fmu = raw_fmus[name]
+    inputs = [v.valueReference for v in fmu.float64("input")][:2]
+    enums = [v.valueReference for v in fmu.enumerations()][:2]
+    problems, cases = [], 0
+    for function, vrs, ctype, values in (
+        ("fmi3GetFloat64", inputs, c_double, None),
+        ("fmi3SetFloat64", inputs, c_double, 0.5),
+        ("fmi3GetInt64", enums, c_int64, None),
+        ("fmi3SetInt64", enums, c_int64, 1),
+    ):
+        for n_vrs, n_values in ((len(vrs), len(vrs) - 1), (len(vrs), len(vrs) + 1), (0, 1)):
+            cases += 1
+            what = f"{function} with nValueReferences = {n_vrs}, nValues = {n_values}"
+            i = fmu.new(name="counts")
+            before = i.snapshot()
+            canary = -12345 if ctype is c_int64 else -1.25e-99
+            fill = canary if values is None else values
+            buffer = (ctype * (n_values + 2))(*([fill] * n_values + [canary] * 2))
+            status = i.call(function, array(c_uint32, vrs), n_vrs, buffer, n_values)
+            problems += expect_rejected(i, status, before, what, function, f"nValues = {n_values}")
+            if list(buffer)[n_values:] != [canary, canary]:
+                problems.append(f"{what}: wrote past nValues: {list(buffer)}")
+            i.free()
+    assert problems == [], "\n".join(problems)
+    assert cases == 12
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_unknown_value_references_are_errors(raw_fmus, name):
+    """Value references no variable has (a gap, 9999, 2³² − 1) and ones of another type, alone
+    and after a valid one: fmi3Error naming the value reference; the valid one is not set
+    either."""
+    fmu = raw_fmus[name]
+    used = set(fmu.by_vr)
+    gap = next(vr for vr in range(max(used)) if vr not in used)
+    float_vr = fmu.float64("input")[0]
+    enum_vr = fmu.enumerations()[0]
+    problems, cases = [], 0
+    for bad in (gap, 9999, 2**32 - 1, enum_vr.valueReference):
+        for vrs in ([bad], [float_vr.valueReference, bad]):
+            for function in ("fmi3GetFloat64", "fmi3SetFloat64"):
+                cases += 1
+                what = f"{function} of {vrs}"
+                i = fmu.new(name="vr")
+                before = i.snapshot()
+                status = (
+                    i.get_float64(vrs)[0] if function == "fmi3GetFloat64"
+                    else i.set_float64(vrs, [0.25] * len(vrs))
+                )
+                problems += expect_rejected(i, status, before, what, function, f"value reference {bad}")
+                i.free()
+    for bad in (gap, 9999, float_vr.valueReference):
+        for function in ("fmi3GetInt64", "fmi3SetInt64"):
+            cases += 1
+            what = f"{function} of [{bad}]"
+            i = fmu.new(name="vr")
+            before = i.snapshot()
+            status = i.get_int64([bad])[0] if function == "fmi3GetInt64" else i.set_int64([bad], [1])
+            problems += expect_rejected(i, status, before, what, function, f"value reference {bad}")
+            i.free()
+    # Types the FMUs have no variable of: any value reference is unknown to them.
+    for type_name, ctype in raw.VALUE_TYPES.items():
+        if type_name in ("Float64", "Int64"):
+            continue
+        for function in (f"fmi3Get{type_name}", f"fmi3Set{type_name}"):
+            cases += 1
+            i = fmu.new(name="vr")
+            before = i.snapshot()
+            status = i.call(function, array(c_uint32, [float_vr.valueReference]), 1, (ctype * 1)(), 1)
+            problems += expect_rejected(
+                i, status, before, function, function, f"value reference {float_vr.valueReference}"
+            )
+            i.free()
+    assert problems == [], "\n".join(problems)
+    assert cases == 16 + 6 + 20
+
+
+# --- NULL pointers --------------------------------------------------------------------------
+
+
+def _null_cases(fmu: raw.Fmu):
+    """(what, call, expected status, text the message must contain) for NULL arguments the
+    standard forbids ("FMI function arguments must not be NULL, unless explicitly allowed",
+    2.2.1), and the two it allows: fmi3FreeFMUState(NULL) and zero-length arrays."""
+    vr = fmu.float64("input")[0].valueReference
+    enum = fmu.enumerations()[0].valueReference
+    vrs = lambda: array(c_uint32, [vr])  # noqa: E731
+    one = lambda: (c_double * 1)(0.0)  # noqa: E731
+
+    def with_state(function, *args):
+        def call(i):
+            status, state = i.get_state()
+            assert status == OK
+            return i.call(function, *(state if a == "STATE" else a for a in args))
+        return call
+
+    def serialize_into(bytes_arg):
+        def call(i):
+            status, state = i.get_state()
+            size = c_size_t()
+            assert i.call("fmi3SerializedFMUStateSize", state, byref(size)) == OK
+            return i.call("fmi3SerializeFMUState", state, bytes_arg, size.value)
+        return call
+
+    def deserialize(bytes_null, state_null):
+        def call(i):
+            status, state = i.get_state()
+            status, blob = i.serialize(state)
+            buffer = None if bytes_null else (c_uint8 * len(blob)).from_buffer_copy(blob)
+            out = None if state_null else byref(c_void_p())
+            return i.call("fmi3DeserializeFMUState", buffer, len(blob), out)
+        return call
+
+    def do_step(null_index):
+        def call(i):
+            out = [byref(c_bool()), byref(c_bool()), byref(c_bool()), byref(c_double())]
+            out[null_index] = None
+            return i.call("fmi3DoStep", STEP, STEP, True, *out)
+        return call
+
+    cases = [
+        ("fmi3GetFloat64, valueReferences NULL",
+         lambda i: i.call("fmi3GetFloat64", None, 1, one(), 1), ERROR, "null"),
+        ("fmi3GetFloat64, values NULL", lambda i: i.call("fmi3GetFloat64", vrs(), 1, None, 1), ERROR, "null"),
+        ("fmi3SetFloat64, valueReferences NULL",
+         lambda i: i.call("fmi3SetFloat64", None, 1, one(), 1), ERROR, "null"),
+        ("fmi3SetFloat64, values NULL", lambda i: i.call("fmi3SetFloat64", vrs(), 1, None, 1), ERROR, "null"),
+        ("fmi3GetInt64, values NULL",
+         lambda i: i.call("fmi3GetInt64", array(c_uint32, [enum]), 1, None, 1), ERROR, "null"),
+        ("fmi3SetInt64, valueReferences NULL",
+         lambda i: i.call("fmi3SetInt64", None, 1, (c_int64 * 1)(1), 1), ERROR, "null"),
+        ("fmi3GetFloat64, no values, NULL arrays",
+         lambda i: i.call("fmi3GetFloat64", None, 0, None, 0), OK, None),
+        ("fmi3SetFloat64, no values, NULL arrays",
+         lambda i: i.call("fmi3SetFloat64", None, 0, None, 0), OK, None),
+        ("fmi3SetDebugLogging, categories NULL",
+         lambda i: i.call("fmi3SetDebugLogging", True, 2, None), ERROR, "categories"),
+        ("fmi3SetDebugLogging, a category NULL",
+         lambda i: i.call("fmi3SetDebugLogging", True, 1, (c_char_p * 1)(None)), ERROR, "category"),
+        ("fmi3GetFMUState, FMUState NULL", lambda i: i.call("fmi3GetFMUState", None), ERROR, "FMUState"),
+        ("fmi3SetFMUState, FMUState NULL", lambda i: i.call("fmi3SetFMUState", None), ERROR, "FMUState"),
+        ("fmi3FreeFMUState, FMUState NULL (ignored, 2.2.6.5)",
+         lambda i: i.call("fmi3FreeFMUState", None), OK, None),
+        ("fmi3FreeFMUState, *FMUState NULL (ignored)",
+         lambda i: i.call("fmi3FreeFMUState", byref(c_void_p())), OK, None),
+        ("fmi3SerializedFMUStateSize, FMUState NULL",
+         lambda i: i.call("fmi3SerializedFMUStateSize", None, byref(c_size_t())), ERROR, "FMUState"),
+        ("fmi3SerializedFMUStateSize, size NULL",
+         with_state("fmi3SerializedFMUStateSize", "STATE", None), ERROR, "size"),
+        ("fmi3SerializeFMUState, serializedState NULL", serialize_into(None), ERROR, "serializedState"),
+        ("fmi3DeserializeFMUState, serializedState NULL", deserialize(True, False), ERROR, "serializedState"),
+        ("fmi3DeserializeFMUState, FMUState NULL", deserialize(False, True), ERROR, "FMUState"),
+    ]
+    outputs = ("eventHandlingNeeded", "terminateSimulation", "earlyReturn", "lastSuccessfulTime")
+    for k, argument in enumerate(outputs):
+        cases.append((f"fmi3DoStep, {argument} NULL", do_step(k), ERROR, argument))
+    return cases
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_null_pointers(raw_fmus, name):
+    """Each NULL argument the standard forbids is fmi3Error with a message naming the
+    argument, and changes nothing; the NULLs it allows are fmi3OK."""
+    fmu = raw_fmus[name]
+    problems, cases = [], 0
+    for what, call, expected, text in _null_cases(fmu):
+        cases += 1
+        i = stepping(fmu, name="null")
+        before = i.snapshot()
+        status = call(i)
+        if status != expected:
+            problems.append(
+                f"{what}: expected {STATUS_NAMES[expected]}, got {STATUS_NAMES[status]}: {i.messages[-1:]}"
+            )
+        elif expected == ERROR:
+            problems += expect_rejected(i, status, before, what, text)
+        else:
+            problems += unchanged(i, before, what)
+        i.free()
+    assert problems == [], "\n".join(problems)
+    assert cases == 23
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_every_function_with_a_null_instance_is_refused(raw_fmus, name):
+    """instance = NULL: fmi3FreeInstance ignores it (2.3.1); every other function returns
+    fmi3Error (there is no instance to log through), and nothing crashes."""
+    fmu = raw_fmus[name]
+    fmu.functions["fmi3FreeInstance"](None)
+    refused = []
+    for function, (restype, argtypes) in raw.SIGNATURES.items():
+        if function == "fmi3FreeInstance":
+            continue
+        pointer = lambda t: t in (c_void_p, c_char_p) or issubclass(t, _Pointer)  # noqa: E731
+        args = [None] + [None if pointer(t) else 0 for t in argtypes[1:]]
+        status = fmu.functions[function](*args)
+        if status != ERROR:
+            refused.append(f"{function}: {STATUS_NAMES[status] if 0 <= status < 5 else status}")
+    assert refused == [], "functions that did not return Error for instance = NULL:\n" + "\n".join(refused)
+
+
+def _instantiate(fmu: raw.Fmu, name, token, with_logger=True):
+    messages = []
+    callback = raw.fmi3LogMessageCallback(lambda env, status, category, text: messages.append(text.decode()))
+    pointer = fmu.instantiate_co_simulation(
+        name, token, None, False, False, False, False, None, 0, None,
+        callback if with_logger else raw.fmi3LogMessageCallback(), raw.fmi3IntermediateUpdateCallback(),
+    )
+    return pointer, messages
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_instantiation_with_bad_arguments_returns_null_with_a_message(raw_fmus, name):
+    """instanceName NULL, empty or only white space (2.3.1: "must be a non empty string"),
+    instantiationToken NULL or another FMU's: NULL, and a message that says why. Without a
+    logMessage callback (allowed: "Each of these pointers can be NULL") an instance still
+    works, and its errors do not crash."""
+    fmu = raw_fmus[name]
+    token = fmu.token.encode()
+    problems = []
+    for what, instance_name, instantiation_token, text in (
+        ("instanceName NULL", None, token, "instanceName"),
+        ("instanceName empty", b"", token, "instanceName"),
+        ("instanceName white space", b" \t ", token, "instanceName"),
+        ("instantiationToken NULL", b"x", None, "instantiationToken"),
+        ("another token", b"x", b"{00000000-0000-0000-0000-000000000000}", "instantiationToken"),
+    ):
+        pointer, messages = _instantiate(fmu, instance_name, instantiation_token)
+        if pointer:
+            problems.append(f"{what}: instantiated")
+            fmu.functions["fmi3FreeInstance"](pointer)
+        elif not any(text in m for m in messages):
+            problems.append(f"{what}: no message naming {text}: {messages}")
+    assert problems == [], "\n".join(problems)
+    pointer, _ = _instantiate(fmu, b"silent", token, with_logger=False)
+    assert pointer, "no instance without a logger"
+    free, do_step = fmu.functions["fmi3FreeInstance"], fmu.functions["fmi3DoStep"]
+    outputs = (byref(c_bool()), byref(c_bool()), byref(c_bool()), byref(c_double()))
+    assert do_step(pointer, 0.0, STEP, True, *outputs) == ERROR, "a step from the wrong time"
+    free(pointer)
+
+
+# --- fmi3DoStep and fmi3EnterInitializationMode arguments ---------------------------------------
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_communication_points_off_the_instance_time_are_errors(raw_fmus, name):
+    """currentCommunicationPoint must be the instance's time (4.2.1: at the first step the
+    startTime, then where the last step ended): 0.5 s ahead, 1 ms and 1 µs behind, NaN and
+    ±Inf are fmi3Error naming the argument and the value; nothing changes."""
+    fmu = raw_fmus[name]
+    problems = []
+    for t in (STEP + 0.5, STEP - 1e-3, STEP - 1e-6, math.nan, math.inf, -math.inf):
+        i = stepping(fmu)
+        before = i.snapshot()
+        status, last = i.do_step(t, STEP)
+        what = f"currentCommunicationPoint = {t}"
+        problems += expect_rejected(i, status, before, what, f"currentCommunicationPoint = {rust_display(t)}")
+        if last != STEP:
+            problems.append(f"{what}: lastSuccessfulTime = {last}, expected the instance's time {STEP}")
+        i.free()
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_step_sizes(raw_fmus, name):
+    """communicationStepSize must be > 0 (4.2.1): 0, −1, NaN and ±Inf are fmi3Error naming it,
+    nothing changes. 1e-12 s is a step like any other: fmi3OK, time t + 1e-12. 1e6 s either
+    completes (fmi3OK, finite values at t + 1e6) or is discarded with a message within a few
+    seconds, the state as before."""
+    fmu = raw_fmus[name]
+    problems = []
+    for h in (0.0, -1.0, math.nan, math.inf, -math.inf):
+        i = stepping(fmu)
+        before = i.snapshot()
+        status, _ = i.do_step(STEP, h)
+        text = f"communicationStepSize = {rust_display(h)}"
+        problems += expect_rejected(i, status, before, f"h = {h}", text)
+        i.free()
+    i = stepping(fmu)
+    status, last = i.do_step(STEP, 1e-12)
+    if (status, last) != (OK, STEP + 1e-12) or i.get(["time"]) != [STEP + 1e-12]:
+        problems.append(
+            f"h = 1e-12: {STATUS_NAMES[status]}, lastSuccessfulTime {last}, time {i.get(['time'])}"
+        )
+    problems += [f"h = 1e-12: {n} = {v}" for n, v in raw.non_finite(i.snapshot()).items()]
+    i.free()
+
+    i = stepping(fmu)
+    before = i.snapshot()
+    start = time.perf_counter()
+    status, last = i.do_step(STEP, 1e6)
+    elapsed = time.perf_counter() - start
+    print(f"\n{name}: a step of 1e6 s returned {STATUS_NAMES[status]} after {elapsed:.2f} s")
+    if elapsed > 10:
+        problems.append(f"h = 1e6: took {elapsed:.1f} s")
+    if status == OK:
+        if last != STEP + 1e6 or i.get(["time"]) != [STEP + 1e6]:
+            problems.append(f"h = 1e6: OK but lastSuccessfulTime {last}, time {i.get(['time'])}")
+        problems += [f"h = 1e6: {n} = {v}" for n, v in raw.non_finite(i.snapshot()).items()]
+    elif status == DISCARD:
+        if not i.logged("fmi3DoStep", "discarded", "1000000", status=DISCARD):
+            problems.append(f"h = 1e6: discarded without a message naming the step: {i.messages[-1:]}")
+        if last != STEP:
+            problems.append(f"h = 1e6: discarded but lastSuccessfulTime = {last}")
+        problems += unchanged(i, before, "h = 1e6, discarded")
+    else:
+        problems.append(f"h = 1e6: {STATUS_NAMES[status]}: {i.messages[-1:]}")
+    i.free()
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_steps_past_the_stop_time_are_errors(raw_fmus, name):
+    """"If the environment tries to compute past stopTime, the FMU has to return fmi3Error"
+    (2.3.3, fmi3EnterInitializationMode); a step that ends on it is fine."""
+    fmu = raw_fmus[name]
+    i = fmu.new()
+    assert i.enter_initialization_mode(0.0, stop=0.01) == OK
+    assert i.call("fmi3ExitInitializationMode") == OK
+    assert i.do_step(0.0, 0.01) == (OK, 0.01), "a step that ends on stopTime"
+    before = i.snapshot()
+    status, _ = i.do_step(0.01, STEP)
+    problems = expect_rejected(i, status, before, "past stopTime", "stopTime")
+    i.free()
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_bad_start_and_stop_times_are_errors(raw_fmus, name):
+    """startTime NaN or ±Inf, a defined stopTime NaN or before startTime: fmi3Error naming it."""
+    fmu = raw_fmus[name]
+    problems = []
+    for start, stop, text in (
+        (math.nan, None, "startTime = NaN"),
+        (math.inf, None, "startTime = inf"),
+        (-math.inf, None, "startTime = -inf"),
+        (0.0, math.nan, "stopTime = NaN"),
+        (1.0, 0.5, "stopTime = 0.5"),
+    ):
+        i = fmu.new()
+        before = i.snapshot()
+        status = i.enter_initialization_mode(start, stop)
+        problems += expect_rejected(i, status, before, f"start {start}, stop {stop}", text)
+        i.free()
+    assert problems == [], "\n".join(problems)
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_after_a_rejected_value_the_saved_state_continues_the_run(raw_fmus, name):
+    """The state is not lost: a NaN set in Step Mode is fmi3Error (Terminated), and
+    fmi3SetFMUState of the state saved before it continues exactly like a run that never
+    saw the NaN (Status Returned by Functions: after fmi3Error "it is possible to restore a
+    previously retrieved FMU state")."""
+    fmu = raw_fmus[name]
+    first_input = fmu.float64("input")[0]
+
+    def run(i, k_from, k_to):
+        rows = []
+        for k in range(k_from, k_to):
+            assert i.set_float64([first_input.valueReference], [0.3]) == OK
+            assert i.do_step(k * STEP, STEP)[0] == OK, i.messages[-1:]
+            rows.append(raw.bits(i.snapshot().values()))
+        return rows
+
+    straight = fmu.new(name="straight")
+    straight.initialize()
+    expected = run(straight, 0, 20)
+    straight.free()
+    i = fmu.new(name="rejected")
+    i.initialize()
+    run(i, 0, 10)
+    status, state = i.get_state()
+    assert status == OK
+    assert i.set_float64([first_input.valueReference], [math.nan]) == ERROR
+    assert i.do_step(10 * STEP, STEP)[0] == ERROR, "Terminated after the error"
+    assert i.call("fmi3SetFMUState", state) == OK, i.messages[-1:]
+    assert run(i, 10, 20) == expected[10:], "the restored run differs from the straight one"
+    i.free()
