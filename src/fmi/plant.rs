@@ -963,7 +963,12 @@ impl PlantModel {
         let s = self.initial_values();
         match self.store.choice(INITIALIZATION_VR) {
             1 => {
-                let op = operating_point(p, s.angle).map_err(|e| e.to_string())?;
+                let op = operating_point(p, s.angle).map_err(|e| {
+                    format!(
+                        "initialization = equilibrium at initial.elbow.angle = {} rad: {e}",
+                        s.angle
+                    )
+                })?;
                 Ok((op.state, op.excitation))
             }
             2 => Ok((PhysicalState::at_rest_slack(p, s.angle), [0.0; 2])),
@@ -1080,12 +1085,16 @@ impl Model for PlantModel {
 
     fn step(&mut self, t_end: f64, log: &dyn Log) -> Result<(), StepFailure> {
         let mode_before = self.plant.mode();
-        self.plant
-            .set_inputs(self.inputs())
-            .map_err(|e| StepFailure(e.to_string()))?;
-        self.plant
-            .advance_to(t_end)
-            .map_err(|e| StepFailure(e.to_string()))?;
+        let inputs = self.inputs();
+        // The inputs over the step belong in the message: they are what a master can change.
+        let failure = |e: &dyn std::fmt::Display| {
+            StepFailure(format!(
+                "{e} (inputs u1 = {}, u2 = {}, external_moment = {} N·m)",
+                inputs.excitation[0], inputs.excitation[1], inputs.external_moment
+            ))
+        };
+        self.plant.set_inputs(inputs).map_err(|e| failure(&e))?;
+        self.plant.advance_to(t_end).map_err(|e| failure(&e))?;
         let changed = self.plant.mode() ^ mode_before;
         for m in Muscle::ALL {
             let bit = slack_bit(m);
@@ -1186,6 +1195,29 @@ mod tests {
         let model = PlantModel::new();
         assert!((model.float64(TENDON_FORCE) - 48.81338).abs() < 1e-4);
         assert!((model.float64(HOLDING_U1) - 0.0057864447).abs() < 1e-8);
+    }
+
+    #[test]
+    fn a_failed_step_names_the_inputs() {
+        let mut model = PlantModel::new();
+        model.set_float64(U1, 0.25);
+        model.set_float64(EXTERNAL_MOMENT, -1e300);
+        let StepFailure(message) = model.step(1e-3, &Quiet).unwrap_err();
+        assert!(
+            message.contains("u1 = 0.25, u2 = 0, external_moment = -1000"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn an_impossible_equilibrium_names_the_angle() {
+        let mut model = PlantModel::new();
+        model.set_float64(INITIAL, 1.5);
+        let message = model.initialize(0.0, &Quiet).unwrap_err();
+        assert!(
+            message.contains("initial.elbow.angle = 1.5 rad") && message.contains("cannot hold"),
+            "{message}"
+        );
     }
 
     #[test]
