@@ -12,6 +12,7 @@ use crate::codec::{Reader, Writer};
 use crate::formulation::{FormulationKind, Inputs, PhysicalState, slack_bit};
 use crate::operating_point::operating_point;
 use crate::params::{HandInertia, ModelOptions, MuscleParams, Params, PassiveForceUnits};
+use crate::physiology::{Excursion, Monitor};
 use crate::plant::{AnyPlant, Outputs, Tolerances};
 use crate::sensors::SIGNAL_DESCRIPTIONS;
 use crate::{Muscle, tendon};
@@ -854,6 +855,22 @@ pub struct PlantModel {
     holding: [f64; 2],
     plant: AnyPlant,
     outputs: Outputs,
+    /// The physiological limits the trajectory is beyond, so that each excursion is
+    /// logged once.
+    limits: Monitor,
+}
+
+/// Logs each crossing of a physiological limit: a warning when the trajectory passes it, an
+/// event when it comes back.
+fn log_excursions(crossings: &[Excursion], log: &dyn Log) {
+    for crossing in crossings {
+        let category = if crossing.entered {
+            Category::Warning
+        } else {
+            Category::Events
+        };
+        log.log(category, &crossing.to_string());
+    }
 }
 
 /// The enumeration parameters.
@@ -1035,6 +1052,7 @@ impl Model for PlantModel {
             holding: [0.0; 2],
             outputs: plant.outputs(),
             plant,
+            limits: Monitor::new(),
         };
         // Outputs read before initialisation show the state it will start from.
         model
@@ -1080,6 +1098,9 @@ impl Model for PlantModel {
                 state.angle
             ),
         );
+        self.limits = Monitor::new();
+        let crossings = self.limits.observe(&params, start_time, &state);
+        log_excursions(&crossings, log);
         Ok(())
     }
 
@@ -1094,7 +1115,15 @@ impl Model for PlantModel {
             ))
         };
         self.plant.set_inputs(inputs).map_err(|e| failure(&e))?;
-        self.plant.advance_to(t_end).map_err(|e| failure(&e))?;
+        let params = self.store.params();
+        let limits = &mut self.limits;
+        let mut crossings = vec![];
+        self.plant
+            .advance_watching(t_end, |t, s| {
+                crossings.extend(limits.observe(&params, t, s))
+            })
+            .map_err(|e| failure(&e))?;
+        log_excursions(&crossings, log);
         let changed = self.plant.mode() ^ mode_before;
         for m in Muscle::ALL {
             let bit = slack_bit(m);
@@ -1119,6 +1148,7 @@ impl Model for PlantModel {
         self.store.encode(&mut w);
         w.f64s(&self.holding);
         self.plant.encode(&mut w);
+        w.u8(self.limits.bits());
     }
 
     fn decode(bytes: &[u8]) -> Result<Self, String> {
@@ -1129,12 +1159,15 @@ impl Model for PlantModel {
             .map_err(|e| format!("malformed plant state: {e}"))?;
         let holding = r.f64s().map_err(malformed)?;
         let plant = AnyPlant::decode(&mut r).map_err(malformed)?;
+        let limits = Monitor::from_bits(r.u8().map_err(malformed)?)
+            .ok_or("malformed plant state: unknown physiological-limit bits")?;
         r.finish().map_err(malformed)?;
         let model = Self {
             store,
             holding,
             outputs: plant.outputs(),
             plant,
+            limits,
         };
         if model.plant.kind() != model.formulation() {
             return Err("malformed plant state: formulation mismatch".into());

@@ -571,3 +571,23 @@ def test_default_initialization_holds_the_operating_point(new_plant):
     assert plant.get(["elbow.angle", "elbow.velocity"]).tolist() == [0.0, 0.0]
     angle = plant.advance(END, lambda t: holding[0])[:, OUTPUTS.index("elbow.angle")]
     assert np.max(np.abs(angle)) < 1e-6
+
+
+def test_a_physiological_excursion_is_logged_once(new_plant):
+    """Started with the biceps tendon at 12 % strain, past the 10 % rupture strain, the plant
+    warns once at initialisation and reports once, as an event, that the strain is back below
+    within the first steps; 100 further steps log nothing more about it.
+
+    Ft = Fo (37.5 ε − 0.2375) at ε = 0.12 (3.14): 8311.875 N for Fo = 1950 N.
+    """
+    plant = new_plant()
+    plant.fmu.setDebugLogging(True, ["logEvents", "logStatusWarning"])
+    plant.initialize(
+        {"initialization": 3, "initial.biceps.tendon_force": 1950 * (37.5 * 0.12 - 0.2375)}
+    )
+    warnings = plant.logged("biceps tendon strain", "passed the rupture strain", status=WARNING)
+    assert len(warnings) == 1 and "12.00 %" in warnings[0], plant.messages
+    plant.advance(100)
+    recoveries = plant.logged("biceps tendon strain back below the rupture strain")
+    assert len(recoveries) == 1, plant.messages
+    assert len(plant.logged("rupture strain")) == 2, plant.messages
