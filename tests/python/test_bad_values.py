@@ -151,14 +151,13 @@ def test_parameters_outside_their_range_are_errors(raw_fmus, name):
     assert problems == [], "\n".join(problems)
 
 
-@pytest.mark.parametrize("name", FMUS)
-def test_inputs_outside_their_range_are_clamped_with_a_warning(raw_fmus, name):
-    """Every input with a range, just and far outside it, in Step Mode: fmi3Warning naming
-    the variable and the value, and the input acts as the nearest bound (as the model
-    description says), read back after the next step."""
-    fmu = raw_fmus[name]
-    if not any(_outside(v) for v in fmu.float64("input")):
-        pytest.skip(f"the {name} FMU has no input with a range")
+def test_inputs_outside_their_range_are_clamped_with_a_warning(raw_fmus):
+    """Every input with a range (the plant's u1, u2; the controller's signals have none),
+    just and far outside it, in Step Mode: fmi3Warning naming the variable and the value,
+    and the input acts as the nearest bound (as the model description says), read back
+    after the next step."""
+    fmu = raw_fmus["plant"]
+    assert any(_outside(v) for v in fmu.float64("input")), "the plant's inputs have ranges"
     problems, cases = [], 0
     for v in fmu.float64("input"):
         lo, hi = bounds(v)
