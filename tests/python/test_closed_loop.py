@@ -28,6 +28,7 @@ Names and value references come from the FMUs' model descriptions
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,6 +40,10 @@ from scipy.linalg import expm, solve_continuous_are
 
 import fmu_instance
 import reference_model as rm
+from conftest import REPO_ROOT, _run_cargo
+
+sys.path.insert(0, str(REPO_ROOT / "xtask" / "python"))
+import demo  # noqa: E402  (the main job's fmpy master)
 
 pytestmark = pytest.mark.rust
 
@@ -628,3 +633,21 @@ def test_impossible_design_fails_initialization_with_a_reason(new_instance, case
     print(f"{case}: {controller.messages}")
     assert raised.value.status == ERROR
     assert controller.logged("fmi3ExitInitializationMode", *reason, status=ERROR), controller.messages
+
+
+@pytest.mark.rust
+@pytest.mark.parametrize("strategy", tuple(STRATEGIES))
+def test_the_rust_master_equals_fmpys_bit_for_bit(plant_fmu, lqr_fmu, tmp_path, strategy):
+    """`cargo xtask loop` (Rust, the `fmi` importer crate) and the main job's fmpy master
+    (xtask/python/demo.py) run the same call sequence on the same binaries, so every recorded
+    value must be equal, not merely close: a difference would mean one master passes values
+    or times differently."""
+    out = tmp_path / f"loop_{strategy}.csv"
+    _run_cargo(["cargo", "xtask", "loop", "--strategy", strategy, "--out", str(out)])
+    header = out.read_text().splitlines()[0].split(",")
+    rust = np.loadtxt(out, delimiter=",", skiprows=1)
+    fmpy_loop = demo.closed_loop(str(plant_fmu), str(lqr_fmu), strategy)
+    assert header == list(fmpy_loop)
+    fmpy_rows = np.column_stack([np.asarray(v) for v in fmpy_loop.values()])
+    assert rust.shape == fmpy_rows.shape
+    np.testing.assert_array_equal(rust, fmpy_rows)

@@ -47,10 +47,15 @@ def instantiate(path: str, name: str) -> FMU3Slave:
     return fmu
 
 
-def closed_loop(plant_path: str, lqr_path: str) -> dict[str, list[float]]:
+#: The controller's `strategy` items, in FMI order (1-based).
+STRATEGIES = ["joint_position", "muscle_length", "full_state"]
+
+
+def closed_loop(plant_path: str, lqr_path: str, strategy: str = "full_state") -> dict[str, list[float]]:
     """The two FMUs coupled every STEP s from xn + z0 for DURATION s: the columns time,
     RECORDED and u1, u2 (the controller's output, fed to the plant over the next step)."""
     lqr = instantiate(lqr_path, "lqr")
+    lqr.setInt64([500], [STRATEGIES.index(strategy) + 1])
     lqr.enterInitializationMode(startTime=0.0, stopTime=DURATION)
     lqr.exitInitializationMode()
     nominal = lqr.getFloat64(list(range(620, 628)))

@@ -4,6 +4,7 @@ mod bench;
 mod control;
 mod figures;
 mod fmu;
+mod master;
 mod reproduction;
 mod suite;
 
@@ -75,6 +76,20 @@ enum Task {
         #[arg(long)]
         out: PathBuf,
     },
+    /// The closed loop of the two packaged FMUs mastered from Rust (the `fmi` importer crate),
+    /// from the thesis's perturbation, written as CSV (the columns of `cargo xtask demo`).
+    Loop {
+        /// joint_position, muscle_length or full_state.
+        #[arg(long, default_value = "full_state")]
+        strategy: String,
+        #[arg(long, default_value_t = 3.0)]
+        duration: f64,
+        /// Communication step in s.
+        #[arg(long, default_value_t = 1e-3)]
+        step: f64,
+        #[arg(long, default_value = "out/loop_rust.csv")]
+        out: PathBuf,
+    },
     /// A, B, C, the operating point and K of each strategy, as JSON.
     Linearization {
         #[arg(long)]
@@ -124,6 +139,12 @@ fn main() -> ExitCode {
             out,
         } => control::strategy(&strategy)
             .and_then(|s| control::closed_loop(s, scale, duration, interval, &out)),
+        Task::Loop {
+            strategy,
+            duration,
+            step,
+            out,
+        } => master::run(&strategy, duration, step, &out),
         Task::Linearization { out } => control::linearization(&out),
         Task::Fmu => fmu::package_all().map(|_| ()),
         Task::ModelDescriptions => fmu::write_model_descriptions(),
