@@ -1113,6 +1113,28 @@ mod tests {
     }
 
     #[test]
+    fn a_blob_with_a_valid_checksum_but_a_refused_value_is_rejected() {
+        // Found by fuzz/deserialize: a blob's CRC only shows it is intact, not that its
+        // writer checked the values; u_min = NaN restored made fmi3GetFloat64(u1) panic.
+        let recorder = Recorder::default();
+        let messages = recorder.0.clone();
+        let mut i: Instance<LqrModel, Recorder> =
+            Instance::new("test", lqr::DESCRIPTION.instantiation_token, false, recorder)
+                .map_err(|(_, message)| message)
+                .unwrap();
+        for (value, reason) in [
+            (f64::NAN, "u_min = NaN is not finite"),
+            (2.0, "u_min = 2 is outside its range [0, 1]"),
+        ] {
+            let mut saved = i.save().unwrap();
+            saved.model.set_float64(lqr::U_MIN, value);
+            let bytes = i.serialize(&saved).unwrap();
+            assert!(i.deserialize(&bytes).is_err(), "u_min = {value} restored");
+            assert!(last(&messages).contains(reason), "{}", last(&messages));
+        }
+    }
+
+    #[test]
     fn serialized_states_round_trip_and_bad_blobs_are_rejected() {
         let (mut i, _) = stepping();
         i.set_float64(&[plant::U1], &[0.3]);

@@ -407,7 +407,8 @@ fn design_for(values: &Values) -> Result<Design, String> {
     let params = values.params();
     params.validate().map_err(|e| e.to_string())?;
     let limits = limits(values);
-    if limits.min > limits.max {
+    // A NaN bound fails too (f64::clamp panics on it).
+    if limits.min.partial_cmp(&limits.max).is_none_or(|o| o.is_gt()) {
         return Err(format!(
             "u_min = {} is above u_max = {}",
             limits.min, limits.max

@@ -1,6 +1,6 @@
 //! The stored values of an FMU's settable variables, initialised from its table.
 
-use super::description::{Kind, Variable};
+use super::description::{Causality, Kind, Variable};
 use crate::codec::{Reader, Writer};
 
 /// Float64 values by table position (outputs' entries unused) and the enumeration values
@@ -77,12 +77,30 @@ impl<const N: usize, const K: usize> Store<N, K> {
         }
     }
 
-    /// Reads what [`Store::encode`] wrote into a store of the same table; every enumeration
-    /// value must be an item of its type.
+    /// Reads what [`Store::encode`] wrote into a store of the same table. A blob with an
+    /// intact checksum can still hold values fmi3SetFloat64 would refuse (a foreign or
+    /// crafted writer): every value must be finite, every parameter and input within its
+    /// range, and every enumeration value an item of its type.
     pub fn decode(&self, r: &mut Reader) -> Result<Self, String> {
         let malformed = |e: crate::codec::Malformed| e.0.to_string();
         let mut store = self.clone();
         store.values = r.f64s().map_err(malformed)?;
+        for (v, &value) in self.variables.iter().zip(&store.values) {
+            if !value.is_finite() {
+                return Err(format!("{} = {value} is not finite", v.name));
+            }
+            let (min, max) = (
+                v.min().unwrap_or(f64::NEG_INFINITY),
+                v.max().unwrap_or(f64::INFINITY),
+            );
+            let stored = matches!(v.causality, Causality::Parameter | Causality::Input);
+            if stored && !(min..=max).contains(&value) {
+                return Err(format!(
+                    "{} = {value} is outside its range [{min}, {max}]",
+                    v.name
+                ));
+            }
+        }
         for k in 0..K {
             let value = i64::from(r.u8().map_err(malformed)?);
             let Some(Kind::Enumeration { declared_type, .. }) =
