@@ -432,6 +432,7 @@ fn memcheck(test: &str, what: &str) {
         .lines()
         .filter(|l| {
             [
+                "total heap usage",
                 "definitely lost:",
                 "indirectly lost:",
                 "in use at exit",
