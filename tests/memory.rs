@@ -1,9 +1,9 @@
 //! Memory of both packaged FMUs over many instantiate/free cycles and doSteps, driven through
-//! their C functions with the library loaded once, as an importer does: natively the resident
-//! set stays flat, and under valgrind's memcheck nothing leaks and no access is invalid.
+//! their C functions with each library loaded once: natively the resident set stays flat,
+//! and under valgrind's memcheck nothing leaks and no access is invalid.
 //!
 //! The memcheck test is ignored by a plain `cargo test` (it needs valgrind, which runs the
-//! code some 40 times slower); `cargo xtask test` runs it at a reduced size. It runs this
+//! code some 50 times slower); `cargo xtask test` runs it at a reduced size. It runs this
 //! binary again under valgrind; FOREARM_MEMCHECK_CYCLES and FOREARM_MEMCHECK_STEPS set the
 //! size (10 000 and 100 000 for the full run).
 
@@ -314,7 +314,7 @@ fn cycles(library: &Library, fmu: &Fmu, range: Range<usize>) {
     }
 }
 
-/// An initialised instance with the workload's first parameter value.
+/// An instance initialised with the default parameters.
 fn stepping(library: &Library) -> Instance<'_> {
     let mut instance = Instance::new(library);
     assert_eq!(instance.initialize(), OK);

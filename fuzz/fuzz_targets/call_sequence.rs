@@ -81,7 +81,7 @@ struct Session<'a, M: Model> {
     logging: [bool; LOG_CATEGORIES.len()],
 }
 
-/// No call sequence should pile up more states than this.
+/// The most states a run keeps, so that memory stays bounded whatever the input.
 const MAX_SAVED: usize = 64;
 
 impl<'a, M: Model> Session<'a, M> {
@@ -257,11 +257,9 @@ impl<'a, M: Model> Session<'a, M> {
                 None => Status::Ok,
             },
             Call::Serialize(k) => self.serialize(*k),
+            // An accepted state is not kept: the deserialize target exercises those.
             Call::Deserialize(bytes) => match self.fixture.instance.deserialize(bytes) {
-                Ok(state) => {
-                    self.keep(state, f64::NAN, false);
-                    Status::Ok
-                }
+                Ok(_) => Status::Ok,
                 Err(status) => status,
             },
             Call::SetDebugLogging { on, categories } => {

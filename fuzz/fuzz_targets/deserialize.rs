@@ -10,7 +10,9 @@ use forearm::fmi::Model;
 use forearm::fmi::instance::Status;
 use forearm::fmi::lqr::{self, LqrModel};
 use forearm::fmi::plant::{self, PlantModel};
-use forearm_fuzz::{Fixture, Fuzzed, Messages, Value, instantiate, read_all, time};
+use forearm_fuzz::{
+    Fixture, Fuzzed, Messages, Value, impossible_value, instantiate, read_all, time,
+};
 use libfuzzer_sys::fuzz_target;
 use std::cell::RefCell;
 use std::sync::OnceLock;
@@ -186,21 +188,28 @@ fn run<M: Model>(fixture: &mut Fixture<M>, input: &Input, bases: &[Vec<u8>]) {
         }
         Ok(saved) => {
             assert_eq!(i.restore(&saved), Status::Ok);
-            let resaved = i.save().unwrap();
-            let again = i.serialize(&resaved).unwrap();
-            assert!(i.deserialize(&again).is_ok(), "its own blob is refused");
-            let h = match input.h.of(None, 0.0, MAX_STEP) {
-                h if h > MAX_STEP => MAX_STEP,
-                h => h,
-            };
-            let status = i.do_step(time_field(&blob), h).0;
-            assert_ne!(status, Status::Fatal);
-            read_all(i);
+            if impossible_value(i.model()).is_none() {
+                exercise(i, &blob, input.h);
+            }
         }
     }
     fixture.reset();
     let step = fixture.instance.do_step(time(GOOD_STEPS), 1e-3).0;
     assert_eq!(step, Status::Ok, "unusable after the blob");
+}
+
+/// A restored blob: it serializes to a blob that is accepted too, and the instance steps
+/// from the blob's time and reads every variable.
+fn exercise<M: Model>(i: &mut Fuzzed<M>, blob: &[u8], h: Value) {
+    let saved = i.save().unwrap();
+    let again = i.serialize(&saved).unwrap();
+    assert!(i.deserialize(&again).is_ok(), "its own blob is refused");
+    let h = match h.of(None, 0.0, MAX_STEP) {
+        h if h > MAX_STEP => MAX_STEP,
+        h => h,
+    };
+    assert_ne!(i.do_step(time_field(blob), h).0, Status::Fatal);
+    read_all(i);
 }
 
 thread_local! {

@@ -3,7 +3,7 @@
 
 use arbitrary::Arbitrary;
 use forearm::fmi::Model;
-use forearm::fmi::description::{Kind, Variable};
+use forearm::fmi::description::{Causality, Kind, Variable};
 use forearm::fmi::instance::{Instance, SavedState, Sink, Status};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -126,6 +126,25 @@ pub fn read_all<M: Model>(instance: &mut Fuzzed<M>) {
     let (floats, enumerations) = value_references::<M>();
     instance.get_float64(&floats, &mut vec![0.0; floats.len()]);
     instance.get_int64(&enumerations, &mut vec![0; enumerations.len()]);
+}
+
+/// KNOWN BUG, remove with its fix: the first parameter or input of `model` outside its range
+/// or not finite. A crafted blob with a valid CRC can hold such values (Store::decode checks
+/// none; u_min = NaN then panics in fmi3GetFloat64 of the controller's u1); the targets
+/// skip such states so as to keep looking for other bugs. See
+/// tests/python/test_state_transfer.py.
+pub fn impossible_value<M: Model>(model: &M) -> Option<&'static str> {
+    M::description()
+        .variables
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+        .filter(|v| matches!(v.kind, Kind::Float64 { .. }))
+        .find(|v| {
+            let value = model.float64(v.value_reference);
+            let (lo, hi) = (v.min().unwrap_or(f64::MIN), v.max().unwrap_or(f64::MAX));
+            !(lo..=hi).contains(&value)
+        })
+        .map(|v| v.name)
 }
 
 /// A Float64 value that reaches the interesting cases often.

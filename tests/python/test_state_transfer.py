@@ -228,12 +228,23 @@ def test_bad_blobs_are_refused_with_a_reason_and_the_instance_stays_usable(fmus,
     assert difference is None, f"after {len(cases)} refused blobs: {difference}"
 
 
-def plant_parameter_at(fmus, blob: bytes, name: str) -> int:
-    """Offset of a parameter's value in a plant blob: the payload starts with every
-    variable's value, in value-reference order."""
-    variables = sorted(fmus.descriptions["forearm_plant"].modelVariables, key=lambda v: v.valueReference)
+def parameter_at(fmus, identifier: str, blob: bytes, name: str) -> int:
+    """Offset of a parameter's value in a blob: the payload starts with every variable's
+    value, in value-reference order."""
+    variables = sorted(fmus.descriptions[identifier].modelVariables, key=lambda v: v.valueReference)
     index = next(k for k, v in enumerate(variables) if v.name == name)
     return header_length(blob) + 8 * index
+
+
+def edited(blob: bytes, at: int, value: float) -> bytes:
+    """``blob`` with the float at ``at`` replaced and the CRC recomputed."""
+    body = bytearray(blob[:-4])
+    struct.pack_into("<d", body, at, value)
+    return with_crc(bytes(body))
+
+
+#: A parameter of each FMU, its start value, and a value outside its range.
+OUT_OF_RANGE = {"forearm_plant": ("forearm.mass", 1.43, -1.0), "forearm_lqr": ("u_max", 1.0, 2.0)}
 
 
 def test_the_blob_layout_is_the_one_these_tests_edit(fmus, checkpoint):
@@ -244,21 +255,20 @@ def test_the_blob_layout_is_the_one_these_tests_edit(fmus, checkpoint):
         time = struct.unpack_from("<d", blob, time_at(blob))[0]
         assert time == pytest.approx(worker.SAVE_AT * worker.STEP, abs=1e-12), identifier
         assert with_crc(blob[:-4]) == blob, identifier
-    plant = (checkpoint / "forearm_plant.state").read_bytes()
-    assert struct.unpack_from("<d", plant, plant_parameter_at(fmus, plant, "forearm.mass"))[0] == 1.43
+        name, start, _ = OUT_OF_RANGE[identifier]
+        assert struct.unpack_from("<d", blob, parameter_at(fmus, identifier, blob, name))[0] == start
+    lqr = (checkpoint / "forearm_lqr.state").read_bytes()
+    assert struct.unpack_from("<d", lqr, parameter_at(fmus, "forearm_lqr", lqr, "u_min"))[0] == 0.0
 
 
 def impossible_blobs(fmus, blob: bytes, identifier: str) -> dict[str, bytes]:
     """Blobs with a valid checksum and values no instance can have."""
-    edits = [("time NaN", time_at(blob), float("nan")), ("time infinite", time_at(blob), float("inf"))]
-    if identifier == "forearm_plant":
-        edits.append(("forearm.mass = -1", plant_parameter_at(fmus, blob, "forearm.mass"), -1.0))
-    blobs = {}
-    for what, at, value in edits:
-        body = bytearray(blob[:-4])
-        struct.pack_into("<d", body, at, value)
-        blobs[what] = with_crc(bytes(body))
-    return blobs
+    name, _, value = OUT_OF_RANGE[identifier]
+    return {
+        "time NaN": edited(blob, time_at(blob), float("nan")),
+        "time infinite": edited(blob, time_at(blob), float("inf")),
+        f"{name} = {value}": edited(blob, parameter_at(fmus, identifier, blob, name), value),
+    }
 
 
 @pytest.mark.xfail(
@@ -303,3 +313,23 @@ def test_a_state_saved_before_initialization_deserializes(fmus, identifier, valu
     copy = instance.fmu.deserializeFMUState(blob)
     instance.fmu.setFMUState(copy)
     instance.fmu.freeFMUState(copy)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=FMICallException,
+    reason="KNOWN BUG (src/fmi/store.rs Store::decode, src/control/lqr.rs Design::control), "
+    "found by fuzz/deserialize: a controller blob with a valid checksum and u_min = NaN is "
+    "accepted, and fmi3GetFloat64 of u1 then panics in f64::clamp: fmi3Fatal",
+)
+def test_a_controller_blob_with_a_nan_limit_is_refused(fmus, checkpoint):
+    blob = (checkpoint / "forearm_lqr.state").read_bytes()
+    bad = edited(blob, parameter_at(fmus, "forearm_lqr", blob, "u_min"), float("nan"))
+    instance = fmus.instance("forearm_lqr")
+    try:
+        state = instance.fmu.deserializeFMUState(bad)
+    except FMICallException as refused:
+        assert refused.status == ERROR
+        return
+    instance.fmu.setFMUState(state)
+    instance.get(worker.EXCITATIONS)
