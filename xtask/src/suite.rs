@@ -5,12 +5,15 @@ use std::fs;
 use std::path::Path;
 use std::process::Command;
 
-/// Runs `program args` in the repository root; an error names the command.
-fn step(program: &str, args: &[&str]) -> Result<(), String> {
-    let line = format!("{program} {}", args.join(" "));
+/// Runs `command` in the repository root; an error names the command.
+fn run_command(mut command: Command) -> Result<(), String> {
+    let mut line = command.get_program().to_string_lossy().into_owned();
+    for arg in command.get_args() {
+        line.push(' ');
+        line.push_str(&arg.to_string_lossy());
+    }
     println!("==> {line}");
-    let status = Command::new(program)
-        .args(args)
+    let status = command
         .current_dir(root())
         .status()
         .map_err(|e| format!("{line}: {e}"))?;
@@ -21,9 +24,26 @@ fn step(program: &str, args: &[&str]) -> Result<(), String> {
     }
 }
 
+/// Runs `program args` in the repository root; an error names the command.
+fn step(program: &str, args: &[&str]) -> Result<(), String> {
+    let mut command = Command::new(program);
+    command.args(args);
+    run_command(command)
+}
+
+/// Seconds each fuzz target runs for in the suite (after the build).
+const FUZZ_SECONDS: u32 = 30;
+
+/// The cargo-fuzz targets of fuzz/, each run for [`FUZZ_SECONDS`] from its committed seeds.
+const FUZZ_TARGETS: [&str; 2] = ["deserialize", "call_sequence"];
+
 pub fn run() -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     step(&cargo, &["fmt", "--all", "--", "--check"])?;
+    step(
+        &cargo,
+        &["fmt", "--manifest-path", "fuzz/Cargo.toml", "--", "--check"],
+    )?;
     step(
         &cargo,
         &[
@@ -37,9 +57,62 @@ pub fn run() -> Result<(), String> {
         ],
     )?;
     step(&cargo, &["test", "--workspace", "--release"])?;
+    // Ignored by the plain run: it needs valgrind and a minute or two.
+    step(
+        &cargo,
+        &[
+            "test",
+            "--workspace",
+            "--release",
+            "--test",
+            "memory",
+            "--",
+            "--ignored",
+            "--exact",
+            "memcheck_finds_no_leak_and_no_invalid_access",
+            "--nocapture",
+        ],
+    )?;
     let python = python_env()?;
     step(&python, &["-m", "pytest", "tests/python", "-q"])?;
+    fuzz(&cargo)?;
     println!("all test suites passed");
+    Ok(())
+}
+
+/// Short runs of the fuzz targets (nightly, cargo-fuzz installed from crates.io on first
+/// use). A crash fails the suite; libFuzzer leaves the input in fuzz/artifacts/.
+fn fuzz(cargo: &str) -> Result<(), String> {
+    let installed = Command::new(cargo)
+        .args(["fuzz", "--version"])
+        .output()
+        .is_ok_and(|out| out.status.success());
+    if !installed {
+        step(cargo, &["install", "cargo-fuzz", "--locked"])?;
+    }
+    let max_time = format!("-max_total_time={FUZZ_SECONDS}");
+    for target in FUZZ_TARGETS {
+        let corpus = format!("fuzz/corpus/{target}");
+        let seeds = format!("fuzz/seeds/{target}");
+        fs::create_dir_all(root().join(&corpus)).map_err(|e| format!("{corpus}: {e}"))?;
+        let mut command = Command::new("rustup");
+        command
+            .args([
+                "run",
+                "nightly",
+                "cargo",
+                "fuzz",
+                "run",
+                "--fuzz-dir",
+                "fuzz",
+            ])
+            .args([target, &corpus, &seeds, "--", &max_time, "-timeout=10"])
+            // The stable toolchain that runs xtask must not leak into the nightly build.
+            .env_remove("CARGO")
+            .env_remove("RUSTUP_TOOLCHAIN")
+            .env_remove("RUSTC");
+        run_command(command)?;
+    }
     Ok(())
 }
 
