@@ -464,13 +464,12 @@ fn memcheck_finds_no_leak_and_no_invalid_access() {
     }
 }
 
-/// KNOWN BUG, fails until src/fmi/export.rs is fixed: the registry of live instances (the
-/// static `LIVE`) keeps its HashSet's table after the last instance is freed, and dlclose
-/// unmaps the only pointer to it: 52 bytes lost per load, so every instantiate/free cycle
-/// through fmpy (which unloads the library in freeInstance) loses memory. The fix: drop the
-/// set (`*live() = None`) in `free_instance` when it becomes empty.
+/// The registry of live instances (the static `LIVE`) is dropped with the last instance:
+/// otherwise dlclose unmaps the only pointer to its table, 52 bytes lost per load, and every
+/// instantiate/free cycle through fmpy (which unloads the library in freeInstance) loses
+/// memory. Run under valgrind like the test above.
 #[test]
-#[ignore = "KNOWN BUG in src/fmi/export.rs (memory lost at dlclose); needs valgrind"]
+#[ignore = "needs valgrind: run by cargo xtask test"]
 fn unloading_the_library_loses_no_memory() {
     const LOADS: usize = 10;
     if std::env::var_os(CHILD).is_none() {

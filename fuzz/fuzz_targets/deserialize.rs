@@ -188,9 +188,12 @@ fn run<M: Model>(fixture: &mut Fixture<M>, input: &Input, bases: &[Vec<u8>]) {
         }
         Ok(saved) => {
             assert_eq!(i.restore(&saved), Status::Ok);
-            if impossible_value(i.model()).is_none() {
-                exercise(i, &blob, input.h);
-            }
+            assert_eq!(
+                impossible_value(i.model()),
+                None,
+                "an impossible value restored"
+            );
+            exercise(i, &blob, input.h);
         }
     }
     fixture.reset();

@@ -128,11 +128,9 @@ pub fn read_all<M: Model>(instance: &mut Fuzzed<M>) {
     instance.get_int64(&enumerations, &mut vec![0; enumerations.len()]);
 }
 
-/// KNOWN BUG, remove with its fix: the first parameter or input of `model` outside its range
-/// or not finite. A crafted blob with a valid CRC can hold such values (Store::decode checks
-/// none; u_min = NaN then panics in fmi3GetFloat64 of the controller's u1); the targets
-/// skip such states so as to keep looking for other bugs. See
-/// tests/python/test_state_transfer.py.
+/// The first parameter or input of `model` outside its range or not finite: a state the
+/// FMU accepts must have none (a crafted blob with a valid CRC once held u_min = NaN, and
+/// fmi3GetFloat64 of the controller's u1 then panicked).
 pub fn impossible_value<M: Model>(model: &M) -> Option<&'static str> {
     M::description()
         .variables

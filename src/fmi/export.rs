@@ -239,9 +239,18 @@ pub fn instantiate_other(
 /// # Safety
 /// As [`handle`].
 pub unsafe fn free_instance<M: Model>(instance: fmi3Instance) {
-    let removed = live()
-        .as_mut()
-        .is_some_and(|set| set.remove(&(instance as usize)));
+    let removed = {
+        let mut live = live();
+        let removed = live
+            .as_mut()
+            .is_some_and(|set| set.remove(&(instance as usize)));
+        // Dropped with the last instance: importers (fmpy) unload the library after each
+        // fmi3FreeInstance, and a table that outlived it would be lost at dlclose.
+        if live.as_ref().is_some_and(HashSet::is_empty) {
+            *live = None;
+        }
+        removed
+    };
     if removed {
         // SAFETY: the address was registered by instantiate and is removed now, once.
         let handle = unsafe { Box::from_raw(instance.cast::<Handle<M>>()) };

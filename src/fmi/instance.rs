@@ -739,7 +739,20 @@ impl<M: Model, S: Sink> Instance<M, S> {
         let time = r.f64().map_err(malformed)?;
         let start_time = r.f64().map_err(malformed)?;
         let stop = r.f64().map_err(malformed)?;
-        let model = M::decode(r.bytes().map_err(malformed)?)?;
+        // An intact checksum does not make the times possible (a foreign or crafted writer).
+        if !(time.is_finite() && start_time.is_finite()) || time < start_time {
+            return Err(format!(
+                "time = {time} s, startTime = {start_time} s: both must be finite, time not \
+                 before startTime"
+            ));
+        }
+        // NaN stands for no stop time; +∞ is a stop time fmi3EnterInitializationMode accepts.
+        if stop < start_time {
+            return Err(format!(
+                "stopTime = {stop} s is before startTime = {start_time} s"
+            ));
+        }
+        let model = M::decode(r.bytes().map_err(malformed)?, initialized)?;
         r.finish().map_err(malformed)?;
         Ok(SavedState {
             model,
@@ -1118,10 +1131,14 @@ mod tests {
         // writer checked the values; u_min = NaN restored made fmi3GetFloat64(u1) panic.
         let recorder = Recorder::default();
         let messages = recorder.0.clone();
-        let mut i: Instance<LqrModel, Recorder> =
-            Instance::new("test", lqr::DESCRIPTION.instantiation_token, false, recorder)
-                .map_err(|(_, message)| message)
-                .unwrap();
+        let mut i: Instance<LqrModel, Recorder> = Instance::new(
+            "test",
+            lqr::DESCRIPTION.instantiation_token,
+            false,
+            recorder,
+        )
+        .map_err(|(_, message)| message)
+        .unwrap();
         for (value, reason) in [
             (f64::NAN, "u_min = NaN is not finite"),
             (2.0, "u_min = 2 is outside its range [0, 1]"),
@@ -1132,6 +1149,40 @@ mod tests {
             assert!(i.deserialize(&bytes).is_err(), "u_min = {value} restored");
             assert!(last(&messages).contains(reason), "{}", last(&messages));
         }
+    }
+
+    #[test]
+    fn a_blob_with_a_valid_checksum_but_impossible_times_is_rejected() {
+        // With a NaN time fmi3DoStep would accept any communication point.
+        let (mut i, messages) = stepping();
+        let good = i.save().unwrap();
+        let with = |edit: &dyn Fn(&mut SavedState<PlantModel>)| {
+            let mut saved = good.clone();
+            edit(&mut saved);
+            saved
+        };
+        for (saved, reason) in [
+            (with(&|s| s.time = f64::NAN), "time = NaN s"),
+            (with(&|s| s.time = f64::INFINITY), "time = inf s"),
+            (
+                with(&|s| s.time = s.start_time - 1.0),
+                "time not before startTime",
+            ),
+            (
+                with(&|s| s.stop_time = Some(s.start_time - 1.0)),
+                "is before startTime",
+            ),
+        ] {
+            let bytes = i.serialize(&saved).unwrap();
+            assert!(i.deserialize(&bytes).is_err(), "{reason}: accepted");
+            assert!(last(&messages).contains(reason), "{}", last(&messages));
+        }
+        let endless = with(&|s| s.stop_time = Some(f64::INFINITY));
+        let bytes = i.serialize(&endless).unwrap();
+        assert!(
+            i.deserialize(&bytes).is_ok(),
+            "an infinite stop time is a stop time"
+        );
     }
 
     #[test]

@@ -408,7 +408,11 @@ fn design_for(values: &Values) -> Result<Design, String> {
     params.validate().map_err(|e| e.to_string())?;
     let limits = limits(values);
     // A NaN bound fails too (f64::clamp panics on it).
-    if limits.min.partial_cmp(&limits.max).is_none_or(|o| o.is_gt()) {
+    if limits
+        .min
+        .partial_cmp(&limits.max)
+        .is_none_or(|o| o.is_gt())
+    {
         return Err(format!(
             "u_min = {} is above u_max = {}",
             limits.min, limits.max
@@ -516,7 +520,7 @@ impl Model for LqrModel {
         self.designed_for.encode(&mut w);
     }
 
-    fn decode(bytes: &[u8]) -> Result<Self, String> {
+    fn decode(bytes: &[u8], _initialized: bool) -> Result<Self, String> {
         let mut r = Reader::new(bytes);
         let empty = Store::new(&VARIABLES, CHOICES);
         let malformed = |e: String| format!("malformed controller state: {e}");
@@ -559,9 +563,9 @@ mod tests {
         model.initialize(0.0, &crate::fmi::Quiet).unwrap();
         let mut bytes = Vec::new();
         model.encode(&mut bytes);
-        let copy = LqrModel::decode(&bytes).unwrap();
+        let copy = LqrModel::decode(&bytes, true).unwrap();
         assert_eq!(copy.design, model.design);
-        assert!(LqrModel::decode(&bytes[..bytes.len() - 1]).is_err());
+        assert!(LqrModel::decode(&bytes[..bytes.len() - 1], true).is_err());
     }
 
     #[test]
@@ -603,7 +607,7 @@ mod tests {
         model.set_float64(OPERATING_ANGLE, 1.5);
         let mut bytes = Vec::new();
         model.encode(&mut bytes);
-        let mut copy = LqrModel::decode(&bytes).unwrap();
+        let mut copy = LqrModel::decode(&bytes, true).unwrap();
         assert_eq!(copy.design, model.design, "the design it had");
         let error = copy.initialize(0.0, &crate::fmi::Quiet).unwrap_err();
         assert!(

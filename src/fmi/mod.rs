@@ -69,6 +69,8 @@ pub trait Model: Clone {
     /// The model's whole state as bytes, for fmi3SerializeFMUState.
     fn encode(&self, out: &mut Vec<u8>);
 
-    /// Reads what [`Model::encode`] wrote; the error says what is wrong.
-    fn decode(bytes: &[u8]) -> Result<Self, String>;
+    /// Reads what [`Model::encode`] wrote; the error says what is wrong. `initialized` is
+    /// false for a state saved before the model was (re)initialised from its parameters,
+    /// which it will be before any use.
+    fn decode(bytes: &[u8], initialized: bool) -> Result<Self, String>;
 }

@@ -1151,7 +1151,7 @@ impl Model for PlantModel {
         w.u8(self.limits.bits());
     }
 
-    fn decode(bytes: &[u8]) -> Result<Self, String> {
+    fn decode(bytes: &[u8], initialized: bool) -> Result<Self, String> {
         let malformed = |e: crate::codec::Malformed| format!("malformed plant state: {}", e.0);
         let mut r = Reader::new(bytes);
         let store = Store::new(&VARIABLES, CHOICES)
@@ -1169,7 +1169,9 @@ impl Model for PlantModel {
             plant,
             limits,
         };
-        if model.plant.kind() != model.formulation() {
+        // Before initialisation the plant is rebuilt from the parameters (which may name
+        // another formulation by then); after it, they must agree.
+        if initialized && model.plant.kind() != model.formulation() {
             return Err("malformed plant state: formulation mismatch".into());
         }
         Ok(model)
@@ -1260,10 +1262,10 @@ mod tests {
         model.step(0.01, &Quiet).unwrap();
         let mut bytes = Vec::new();
         model.encode(&mut bytes);
-        let mut copy = PlantModel::decode(&bytes).unwrap();
+        let mut copy = PlantModel::decode(&bytes, true).unwrap();
         model.step(0.02, &Quiet).unwrap();
         copy.step(0.02, &Quiet).unwrap();
         assert_eq!(model.outputs, copy.outputs);
-        assert!(PlantModel::decode(&bytes[..bytes.len() - 1]).is_err());
+        assert!(PlantModel::decode(&bytes[..bytes.len() - 1], true).is_err());
     }
 }

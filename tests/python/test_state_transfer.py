@@ -5,10 +5,8 @@ Python process restores in another (``state_worker.py``, the blobs passed as fil
 on bit for bit as the first process did. Truncated, bit-flipped and foreign blobs are refused
 with fmi3Error and a message that says why, and the instance stays usable: after every
 refusal fmi3SetFMUState of a good state succeeds, and after all of them it steps on exactly
-as a fresh instance restored from the same blob.
-
-Tests marked ``xfail(strict=True)`` with "KNOWN BUG" fail until the bug they describe is
-fixed (then they pass, and strict xfail fails the run: remove the mark with the fix).
+as a fresh instance restored from the same blob. A blob with an intact checksum but values
+or times the FMU would refuse is refused too.
 """
 
 from __future__ import annotations
@@ -108,21 +106,7 @@ def test_a_checkpoint_resumes_in_another_process_bit_for_bit(resumed, into):
         assert again == (out / f"{identifier}.state").read_bytes(), f"{identifier} re-serialized"
 
 
-@pytest.mark.parametrize(
-    "identifier",
-    [
-        "forearm_plant",
-        pytest.param(
-            "forearm_lqr",
-            marks=pytest.mark.xfail(
-                strict=True,
-                raises=AssertionError,
-                reason="KNOWN BUG (src/fmi/lqr.rs): LqrModel::float64 returns 0.0 for `time` "
-                "instead of the instance's time",
-            ),
-        ),
-    ],
-)
+@pytest.mark.parametrize("identifier", FMUS)
 def test_a_resumed_instance_reads_the_saved_time(resumed, identifier):
     times = json.loads((resumed("instantiated") / "times.instantiated.json").read_text())
     assert times[identifier] == pytest.approx(worker.SAVE_AT * worker.STEP, abs=1e-12)
@@ -271,13 +255,6 @@ def impossible_blobs(fmus, blob: bytes, identifier: str) -> dict[str, bytes]:
     }
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason="KNOWN BUG (src/fmi/instance.rs Instance::parse, src/fmi/store.rs Store::decode): "
-    "a blob with a valid checksum is accepted with a non-finite time (then fmi3DoStep accepts "
-    "any currentCommunicationPoint) or a parameter outside its range",
-)
 @pytest.mark.parametrize("identifier", FMUS)
 def test_a_blob_with_a_valid_checksum_but_impossible_values_is_refused(fmus, checkpoint, identifier):
     blob = (checkpoint / f"{identifier}.state").read_bytes()
@@ -293,13 +270,6 @@ def test_a_blob_with_a_valid_checksum_but_impossible_values_is_refused(fmus, che
     assert not accepted, f"accepted: {accepted}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=FMICallException,
-    reason="KNOWN BUG (src/fmi/plant.rs PlantModel::decode, src/fmi/lqr.rs LqrModel::decode): a "
-    "state saved in Instantiated after a parameter change is refused (plant: formulation "
-    "mismatch; controller: the saved parameters admit no design)",
-)
 @pytest.mark.parametrize(
     "identifier, values",
     [("forearm_plant", {"formulation": 1}), ("forearm_lqr", {"forearm.mass": 0.0})],
@@ -315,13 +285,6 @@ def test_a_state_saved_before_initialization_deserializes(fmus, identifier, valu
     instance.fmu.freeFMUState(copy)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=FMICallException,
-    reason="KNOWN BUG (src/fmi/store.rs Store::decode, src/control/lqr.rs Design::control), "
-    "found by fuzz/deserialize: a controller blob with a valid checksum and u_min = NaN is "
-    "accepted, and fmi3GetFloat64 of u1 then panics in f64::clamp: fmi3Fatal",
-)
 def test_a_controller_blob_with_a_nan_limit_is_refused(fmus, checkpoint):
     blob = (checkpoint / "forearm_lqr.state").read_bytes()
     bad = edited(blob, parameter_at(fmus, "forearm_lqr", blob, "u_min"), float("nan"))

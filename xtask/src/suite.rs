@@ -57,7 +57,7 @@ pub fn run() -> Result<(), String> {
         ],
     )?;
     step(&cargo, &["test", "--workspace", "--release"])?;
-    // Ignored by the plain run: it needs valgrind and a minute or two.
+    // The memcheck runs, ignored by the plain run: they need valgrind and a minute or two.
     step(
         &cargo,
         &[
@@ -68,8 +68,6 @@ pub fn run() -> Result<(), String> {
             "memory",
             "--",
             "--ignored",
-            "--exact",
-            "memcheck_finds_no_leak_and_no_invalid_access",
             "--nocapture",
         ],
     )?;
