@@ -1,15 +1,15 @@
-//! The C boundary: every fmi3 function of the standard's header for one [`Model`]. This is
-//! the only place with `unsafe`: raw pointers are checked and turned into slices and
-//! references here, each body runs under `catch_unwind`, and the safe [`Instance`] does the
-//! rest. [`export_fmi3!`](crate::export_fmi3) instantiates the symbols in an FMU's cdylib.
+//! The FMI 3 C boundary: every fmi3 function of the standard's header for one [`Model`].
+//! Raw pointers are checked and turned into slices and references here and in
+//! [`super::boundary`], each body runs under `catch_unwind`, and the safe [`Instance`] does
+//! the rest. [`export_fmi3!`](crate::export_fmi3) instantiates the symbols in an FMU's
+//! cdylib.
 
 use super::Model;
-use super::instance::{Instance, SavedState, Sink, State, Status, allowed};
+use super::boundary::{self, c_string, run, slice, slice_mut, text};
+use super::instance::{Instance, Sink, State, Status, Version};
 use fmi_sys::fmi3::*;
-use std::collections::HashSet;
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::Mutex;
 
 /// The importer's log callback and environment.
 pub struct Callback {
@@ -27,16 +27,14 @@ fn status_code(status: Status) -> fmi3Status {
     }
 }
 
-/// A C string without interior NULs.
-fn c_string(text: &str) -> CString {
-    CString::new(text.replace('\0', " ")).expect("NULs replaced")
-}
-
 impl Sink for Callback {
-    fn emit(&self, status: Status, category: &str, message: &str) {
+    const VERSION: Version = Version::Fmi3;
+
+    /// FMI 3's callback has no instance name: the message starts with it.
+    fn emit(&self, status: Status, category: &str, instance: &str, message: &str) {
         if let Some(log) = self.log {
             let category = c_string(category);
-            let message = c_string(message);
+            let message = c_string(&format!("{instance}: {message}"));
             // SAFETY: the importer gave this callback for this environment; both strings
             // live until it returns.
             unsafe {
@@ -51,109 +49,17 @@ impl Sink for Callback {
     }
 }
 
-/// What an `fmi3Instance` points to: the instance and the FMU states it handed out.
-pub struct Handle<M: Model> {
-    instance: Instance<M, Callback>,
-    states: Vec<*mut SavedState<M>>,
-}
-
-/// Addresses of the live instances of every FMU in this library, so that a dangling or
-/// foreign pointer is refused instead of followed.
-static LIVE: Mutex<Option<HashSet<usize>>> = Mutex::new(None);
-
-fn live() -> std::sync::MutexGuard<'static, Option<HashSet<usize>>> {
-    LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
-}
-
-/// The handle behind `instance`, if it is a live instance of this library.
-///
-/// # Safety
-/// `instance` is null, or a pointer this library returned and has not freed.
-unsafe fn handle<'a, M: Model>(instance: fmi3Instance) -> Option<&'a mut Handle<M>> {
-    let known = live()
-        .as_ref()
-        .is_some_and(|set| set.contains(&(instance as usize)));
-    // SAFETY: a registered address is a live Box<Handle<M>> of this FMU's model.
-    known.then(|| unsafe { &mut *instance.cast::<Handle<M>>() })
-}
-
-/// The message of a panic payload.
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| (*s).to_owned())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
-
 /// Runs `body` on the instance: a null or unknown instance is fmi3Error, a panic fmi3Fatal.
 ///
 /// # Safety
-/// As [`handle`].
+/// `instance` is null, or a pointer this library returned and has not freed.
 pub unsafe fn with<M: Model>(
     instance: fmi3Instance,
     function: &str,
-    body: impl FnOnce(&mut Handle<M>) -> Status,
+    body: impl FnOnce(&mut Instance<M, Callback>) -> Status,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    let Some(h) = (unsafe { handle::<M>(instance) }) else {
-        return fmi3Status_fmi3Error;
-    };
-    let pointer: *mut Handle<M> = h;
-    match catch_unwind(AssertUnwindSafe(|| body(h))) {
-        Ok(status) => status_code(status),
-        Err(payload) => {
-            // SAFETY: the handle outlives the call; the body's borrow ended with the panic.
-            let h = unsafe { &mut *pointer };
-            let message = panic_message(payload.as_ref());
-            status_code(
-                h.instance
-                    .fatal(format!("{function}: internal error: {message}")),
-            )
-        }
-    }
-}
-
-/// A slice from a C array; None if the pointer is null while `n > 0`.
-///
-/// # Safety
-/// A non-null `pointer` points to `n` valid elements.
-unsafe fn slice<'a, T>(pointer: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if pointer.is_null() {
-        None
-    } else {
-        // SAFETY: as this function's contract.
-        Some(unsafe { std::slice::from_raw_parts(pointer, n) })
-    }
-}
-
-/// A mutable slice from a C array; None if the pointer is null while `n > 0`.
-///
-/// # Safety
-/// A non-null `pointer` points to `n` valid, writable elements.
-unsafe fn slice_mut<'a, T>(pointer: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if pointer.is_null() {
-        None
-    } else {
-        // SAFETY: as this function's contract.
-        Some(unsafe { std::slice::from_raw_parts_mut(pointer, n) })
-    }
-}
-
-/// A UTF-8 string from a C string; None if null or not UTF-8.
-///
-/// # Safety
-/// A non-null `pointer` is a NUL-terminated string.
-unsafe fn text<'a>(pointer: fmi3String) -> Option<&'a str> {
-    if pointer.is_null() {
-        return None;
-    }
-    // SAFETY: as this function's contract.
-    unsafe { CStr::from_ptr(pointer) }.to_str().ok()
+    status_code(unsafe { run::<M, Callback>(instance, function, |h| body(&mut h.instance)) })
 }
 
 pub fn get_version() -> *const c_char {
@@ -184,7 +90,8 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             callback.emit(
                 Status::Error,
                 "logStatusError",
-                "fmi3InstantiateCoSimulation: instanceName and instantiationToken must be UTF-8 strings",
+                "fmi3InstantiateCoSimulation",
+                "instanceName and instantiationToken must be UTF-8 strings",
             );
             return std::ptr::null_mut();
         };
@@ -192,23 +99,15 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             callback.emit(
                 Status::Error,
                 "logStatusError",
-                &format!("fmi3InstantiateCoSimulation: {name}: event mode is not supported (hasEventMode = false)"),
+                name,
+                "fmi3InstantiateCoSimulation: event mode is not supported (hasEventMode = false)",
             );
             return std::ptr::null_mut();
         }
         match Instance::<M, Callback>::new(name, token, logging_on, callback) {
-            Ok(instance) => {
-                let pointer = Box::into_raw(Box::new(Handle {
-                    instance,
-                    states: Vec::new(),
-                }));
-                live()
-                    .get_or_insert_with(HashSet::new)
-                    .insert(pointer as usize);
-                pointer.cast()
-            }
+            Ok(instance) => boundary::register(instance),
             Err((callback, message)) => {
-                callback.emit(Status::Error, "logStatusError", &message);
+                callback.emit(Status::Error, "logStatusError", name, &message);
                 std::ptr::null_mut()
             }
         }
@@ -226,10 +125,12 @@ pub fn instantiate_other(
         environment: instance_environment,
         log: log_message,
     };
+    let function = format!("fmi3Instantiate{kind}");
     callback.emit(
         Status::Error,
         "logStatusError",
-        &format!("fmi3Instantiate{kind}: this FMU provides co-simulation only"),
+        &function,
+        "this FMU provides co-simulation only",
     );
     std::ptr::null_mut()
 }
@@ -237,32 +138,14 @@ pub fn instantiate_other(
 /// fmi3FreeInstance: allowed in every state; frees the instance and its FMU states.
 ///
 /// # Safety
-/// As [`handle`].
+/// `instance` is null, or a pointer this library returned and has not freed.
 pub unsafe fn free_instance<M: Model>(instance: fmi3Instance) {
-    let removed = {
-        let mut live = live();
-        let removed = live
-            .as_mut()
-            .is_some_and(|set| set.remove(&(instance as usize)));
-        // Dropped with the last instance: importers (fmpy) unload the library after each
-        // fmi3FreeInstance, and a table that outlived it would be lost at dlclose.
-        if live.as_ref().is_some_and(HashSet::is_empty) {
-            *live = None;
-        }
-        removed
-    };
-    if removed {
-        // SAFETY: the address was registered by instantiate and is removed now, once.
-        let handle = unsafe { Box::from_raw(instance.cast::<Handle<M>>()) };
-        for state in &handle.states {
-            // SAFETY: each registered state is a live Box this instance allocated.
-            drop(unsafe { Box::from_raw(*state) });
-        }
-    }
+    // SAFETY: as this function's contract.
+    unsafe { boundary::free::<M, Callback>(instance) }
 }
 
 /// # Safety
-/// As [`handle`]; `categories` points to `n` C strings when `n > 0`.
+/// As [`with`]; `categories` points to `n` C strings when `n > 0`.
 pub unsafe fn set_debug_logging<M: Model>(
     instance: fmi3Instance,
     logging_on: fmi3Boolean,
@@ -270,29 +153,13 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi3String,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3SetDebugLogging", |h| {
-            let i = &mut h.instance;
-            if let Err(status) = i.check("fmi3SetDebugLogging", allowed::SETTABLE) {
-                return status;
-            }
-            let Some(pointers) = slice(categories, n) else {
-                return i.error("fmi3SetDebugLogging: categories is null");
-            };
-            let mut names = Vec::with_capacity(n);
-            for &p in pointers {
-                match text(p) {
-                    Some(name) => names.push(name),
-                    None => return i.error("fmi3SetDebugLogging: a category is null or not UTF-8"),
-                }
-            }
-            i.set_debug_logging(logging_on, &names)
-        })
-    }
+    status_code(unsafe {
+        boundary::set_debug_logging::<M, Callback>(instance, logging_on, n, categories)
+    })
 }
 
 /// # Safety
-/// As [`handle`].
+/// As [`with`].
 pub unsafe fn enter_initialization_mode<M: Model>(
     instance: fmi3Instance,
     tolerance_defined: fmi3Boolean,
@@ -303,8 +170,8 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
-        with::<M>(instance, "fmi3EnterInitializationMode", |h| {
-            h.instance.enter_initialization_mode(
+        with::<M>(instance, "fmi3EnterInitializationMode", |i| {
+            i.enter_initialization_mode(
                 tolerance_defined.then_some(tolerance),
                 start_time,
                 stop_time_defined.then_some(stop_time),
@@ -316,14 +183,14 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 /// A call that only changes the state: ExitInitializationMode, Terminate, Reset.
 ///
 /// # Safety
-/// As [`handle`].
+/// As [`with`].
 pub unsafe fn transition<M: Model>(
     instance: fmi3Instance,
     function: &str,
     call: fn(&mut Instance<M, Callback>) -> Status,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe { with::<M>(instance, function, |h| call(&mut h.instance)) }
+    unsafe { with::<M>(instance, function, call) }
 }
 
 /// Why this FMU provides a function in no state, for the message of [`unsupported`].
@@ -343,25 +210,21 @@ pub mod reason {
 /// A function this FMU does not provide, for `reason`: logged, fmi3Error.
 ///
 /// # Safety
-/// As [`handle`].
+/// As [`with`].
 pub unsafe fn unsupported<M: Model>(
     instance: fmi3Instance,
     function: &str,
     reason: &str,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, function, |h| {
-            h.instance.unsupported(function, reason)
-        })
-    }
+    status_code(unsafe { boundary::unsupported::<M, Callback>(instance, function, reason) })
 }
 
 /// Get or set of a type this FMU has no variables of: fine for zero value references in
 /// the `allowed` states (those of fmi3Get or of fmi3Set).
 ///
 /// # Safety
-/// As [`handle`].
+/// As [`with`].
 pub unsafe fn no_variables_of_type<M: Model>(
     instance: fmi3Instance,
     function: &str,
@@ -370,22 +233,15 @@ pub unsafe fn no_variables_of_type<M: Model>(
     value_references: *const fmi3ValueReference,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, function, |h| {
-            let i = &mut h.instance;
-            if let Err(status) = i.check(function, allowed) {
-                return status;
-            }
-            if n_value_references == 0 {
-                return Status::Ok;
-            }
-            let first = slice(value_references, n_value_references).map(|v| v[0]);
-            i.error(format!(
-                "{function}: this FMU has no variable of that type (value reference {})",
-                first.map_or("null".into(), |vr| vr.to_string())
-            ))
-        })
-    }
+    status_code(unsafe {
+        boundary::no_variables_of_type::<M, Callback>(
+            instance,
+            function,
+            allowed,
+            n_value_references,
+            value_references,
+        )
+    })
 }
 
 /// The value references and values of a get or set call, checked for null pointers.
@@ -406,7 +262,7 @@ macro_rules! arrays {
 }
 
 /// # Safety
-/// As [`handle`]; the arrays have the lengths given, or are null.
+/// As [`with`]; the arrays have the lengths given, or are null.
 pub unsafe fn get_float64<M: Model>(
     instance: fmi3Instance,
     vrs: *const fmi3ValueReference,
@@ -416,8 +272,7 @@ pub unsafe fn get_float64<M: Model>(
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
-        with::<M>(instance, "fmi3GetFloat64", |h| {
-            let i = &mut h.instance;
+        with::<M>(instance, "fmi3GetFloat64", |i| {
             let (vrs, values) =
                 arrays!(i, "fmi3GetFloat64", vrs, n_vrs, values, n_values, slice_mut);
             i.get_float64(vrs, values)
@@ -436,8 +291,7 @@ pub unsafe fn set_float64<M: Model>(
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
-        with::<M>(instance, "fmi3SetFloat64", |h| {
-            let i = &mut h.instance;
+        with::<M>(instance, "fmi3SetFloat64", |i| {
             let (vrs, values) = arrays!(i, "fmi3SetFloat64", vrs, n_vrs, values, n_values, slice);
             i.set_float64(vrs, values)
         })
@@ -455,8 +309,7 @@ pub unsafe fn get_int64<M: Model>(
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
-        with::<M>(instance, "fmi3GetInt64", |h| {
-            let i = &mut h.instance;
+        with::<M>(instance, "fmi3GetInt64", |i| {
             let (vrs, values) = arrays!(i, "fmi3GetInt64", vrs, n_vrs, values, n_values, slice_mut);
             i.get_int64(vrs, values)
         })
@@ -474,8 +327,7 @@ pub unsafe fn set_int64<M: Model>(
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
-        with::<M>(instance, "fmi3SetInt64", |h| {
-            let i = &mut h.instance;
+        with::<M>(instance, "fmi3SetInt64", |i| {
             let (vrs, values) = arrays!(i, "fmi3SetInt64", vrs, n_vrs, values, n_values, slice);
             i.set_int64(vrs, values)
         })
@@ -483,7 +335,7 @@ pub unsafe fn set_int64<M: Model>(
 }
 
 /// # Safety
-/// As [`handle`]; the out-pointers are null (refused) or writable.
+/// As [`with`]; the out-pointers are null (refused) or writable.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
     instance: fmi3Instance,
@@ -496,7 +348,7 @@ pub unsafe fn do_step<M: Model>(
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
     unsafe {
-        with::<M>(instance, "fmi3DoStep", |h| {
+        with::<M>(instance, "fmi3DoStep", |i| {
             let outputs = [
                 ("eventHandlingNeeded", event_handling_needed.is_null()),
                 ("terminateSimulation", terminate_simulation.is_null()),
@@ -504,15 +356,13 @@ pub unsafe fn do_step<M: Model>(
                 ("lastSuccessfulTime", last_successful_time.is_null()),
             ];
             if let Some((name, _)) = outputs.iter().find(|(_, null)| *null) {
-                return h.instance.error(format!(
+                return i.error(format!(
                     "fmi3DoStep: {name} is null: the standard requires all four output \
                      arguments (eventHandlingNeeded, terminateSimulation, earlyReturn, \
                      lastSuccessfulTime)"
                 ));
             }
-            let (status, reached) = h
-                .instance
-                .do_step(current_communication_point, communication_step_size);
+            let (status, reached) = i.do_step(current_communication_point, communication_step_size);
             // Checked above: none is null.
             *event_handling_needed = false;
             *terminate_simulation = false;
@@ -523,150 +373,48 @@ pub unsafe fn do_step<M: Model>(
     }
 }
 
-impl<M: Model> Handle<M> {
-    fn owns(&self, state: fmi3FMUState) -> bool {
-        self.states.contains(&state.cast())
-    }
-
-    /// Stores `saved` in `*slot`: into the state already there if it is one of this
-    /// instance's, else in a new one.
-    ///
-    /// # Safety
-    /// `slot` is valid for reads and writes.
-    unsafe fn store(
-        &mut self,
-        function: &str,
-        slot: *mut fmi3FMUState,
-        saved: SavedState<M>,
-    ) -> Status {
-        // SAFETY: as this function's contract.
-        let existing = unsafe { *slot };
-        if existing.is_null() {
-            let pointer = Box::into_raw(Box::new(saved));
-            self.states.push(pointer);
-            // SAFETY: as this function's contract.
-            unsafe { *slot = pointer.cast() };
-            Status::Ok
-        } else if self.owns(existing) {
-            // SAFETY: an owned state is a live Box<SavedState<M>>.
-            unsafe { *existing.cast::<SavedState<M>>() = saved };
-            Status::Ok
-        } else {
-            self.instance.error(format!(
-                "{function}: *FMUState is not null and not a state of this instance"
-            ))
-        }
-    }
-
-    /// The state behind `state` if this instance handed it out.
-    fn saved(&mut self, function: &str, state: fmi3FMUState) -> Result<&SavedState<M>, Status> {
-        if self.owns(state) {
-            // SAFETY: an owned state is a live Box<SavedState<M>>.
-            Ok(unsafe { &*state.cast::<SavedState<M>>() })
-        } else {
-            Err(self.instance.error(format!(
-                "{function}: FMUState is not a state of this instance"
-            )))
-        }
-    }
-}
-
 /// # Safety
-/// As [`handle`]; `state` is null or valid for reads and writes.
+/// As [`with`]; `state` is null or valid for reads and writes.
 pub unsafe fn get_fmu_state<M: Model>(
     instance: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3GetFMUState", |h| {
-            if state.is_null() {
-                return h.instance.error("fmi3GetFMUState: FMUState is null");
-            }
-            match h.instance.save() {
-                Ok(saved) => h.store("fmi3GetFMUState", state, saved),
-                Err(status) => status,
-            }
-        })
-    }
+    status_code(unsafe { boundary::get_fmu_state::<M, Callback>(instance, state) })
 }
 
 /// # Safety
-/// As [`handle`].
+/// As [`with`].
 pub unsafe fn set_fmu_state<M: Model>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3SetFMUState", |h| {
-            match h.saved("fmi3SetFMUState", state) {
-                Ok(saved) => {
-                    let saved = saved.clone();
-                    h.instance.restore(&saved)
-                }
-                Err(status) => status,
-            }
-        })
-    }
+    status_code(unsafe { boundary::set_fmu_state::<M, Callback>(instance, state) })
 }
 
 /// # Safety
-/// As [`handle`]; `state` is null or valid for reads and writes.
+/// As [`with`]; `state` is null or valid for reads and writes.
 pub unsafe fn free_fmu_state<M: Model>(
     instance: fmi3Instance,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3FreeFMUState", |h| {
-            if let Err(status) = h.instance.check("fmi3FreeFMUState", allowed::SETTABLE) {
-                return status;
-            }
-            if state.is_null() || (*state).is_null() {
-                return Status::Ok;
-            }
-            let pointer = *state;
-            if !h.owns(pointer) {
-                return h
-                    .instance
-                    .error("fmi3FreeFMUState: FMUState is not a state of this instance");
-            }
-            h.states.retain(|&s| s != pointer.cast());
-            drop(Box::from_raw(pointer.cast::<SavedState<M>>()));
-            *state = std::ptr::null_mut();
-            Status::Ok
-        })
-    }
+    status_code(unsafe { boundary::free_fmu_state::<M, Callback>(instance, state) })
 }
 
 /// # Safety
-/// As [`handle`]; `size` is writable.
+/// As [`with`]; `size` is null or writable.
 pub unsafe fn serialized_fmu_state_size<M: Model>(
     instance: fmi3Instance,
     state: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3SerializedFMUStateSize", |h| {
-            let saved = match h.saved("fmi3SerializedFMUStateSize", state) {
-                Ok(saved) => saved.clone(),
-                Err(status) => return status,
-            };
-            if size.is_null() {
-                return h.instance.error("fmi3SerializedFMUStateSize: size is null");
-            }
-            match h.instance.serialize(&saved) {
-                Ok(bytes) => {
-                    *size = bytes.len();
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
-        })
-    }
+    status_code(unsafe {
+        boundary::serialized_fmu_state_size::<M, Callback>(instance, state, size)
+    })
 }
 
 /// # Safety
-/// As [`handle`]; `bytes` points to `size` writable bytes.
+/// As [`with`]; `bytes` points to `size` writable bytes or is null.
 pub unsafe fn serialize_fmu_state<M: Model>(
     instance: fmi3Instance,
     state: fmi3FMUState,
@@ -674,35 +422,14 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3SerializeFMUState", |h| {
-            let saved = match h.saved("fmi3SerializeFMUState", state) {
-                Ok(saved) => saved.clone(),
-                Err(status) => return status,
-            };
-            let data = match h.instance.serialize(&saved) {
-                Ok(data) => data,
-                Err(status) => return status,
-            };
-            match slice_mut(bytes, size) {
-                Some(out) if out.len() == data.len() => {
-                    out.copy_from_slice(&data);
-                    Status::Ok
-                }
-                Some(_) => h.instance.error(format!(
-                    "fmi3SerializeFMUState: the buffer holds {size} bytes, the state needs {}",
-                    data.len()
-                )),
-                None => h.instance.error(format!(
-                    "fmi3SerializeFMUState: serializedState is null (size = {size})"
-                )),
-            }
-        })
-    }
+    status_code(unsafe {
+        boundary::serialize_fmu_state::<M, Callback>(instance, state, bytes, size)
+    })
 }
 
 /// # Safety
-/// As [`handle`]; `bytes` points to `size` bytes; `state` is valid for reads and writes.
+/// As [`with`]; `bytes` points to `size` bytes or is null; `state` is null or valid for
+/// reads and writes.
 pub unsafe fn deserialize_fmu_state<M: Model>(
     instance: fmi3Instance,
     bytes: *const fmi3Byte,
@@ -710,28 +437,18 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: as this function's contract.
-    unsafe {
-        with::<M>(instance, "fmi3DeserializeFMUState", |h| {
-            let (Some(data), false) = (slice(bytes, size), state.is_null()) else {
-                return h
-                    .instance
-                    .error("fmi3DeserializeFMUState: serializedState or FMUState is null");
-            };
-            match h.instance.deserialize(data) {
-                Ok(saved) => h.store("fmi3DeserializeFMUState", state, saved),
-                Err(status) => status,
-            }
-        })
-    }
+    status_code(unsafe {
+        boundary::deserialize_fmu_state::<M, Callback>(instance, bytes, size, state)
+    })
 }
 
 /// The state an instance is in, for tests of the state machine.
 ///
 /// # Safety
-/// As [`handle`].
+/// As [`with`].
 pub unsafe fn state_of<M: Model>(instance: fmi3Instance) -> Option<State> {
     // SAFETY: as this function's contract.
-    unsafe { handle::<M>(instance) }.map(|h| h.instance.state())
+    unsafe { boundary::state_of::<M, Callback>(instance) }
 }
 
 /// Exports every fmi3 function of the FMI 3.0 header for the model type `$model`, each
@@ -1186,7 +903,9 @@ pub mod fmi_sys_types {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::instance::allowed;
     use crate::fmi::plant::{self, PlantModel};
+    use std::ffi::CString;
     use std::ptr::{null, null_mut};
 
     /// A plant instance in Step Mode at t = 0, without a logger.

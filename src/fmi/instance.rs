@@ -1,13 +1,18 @@
-//! One FMU instance: the FMI 3.0 co-simulation state machine, argument and value checks,
-//! logging, and saved FMU states. Safe Rust; the C boundary is in [`super::export`].
+//! One FMU instance: the co-simulation state machines of FMI 3.0 and FMI 2.0, argument and
+//! value checks, logging, and saved FMU states. Safe Rust; the C boundaries are in
+//! [`super::export`] (FMI 3) and [`super::export2`] (FMI 2), which map their types onto the
+//! same methods. The version is the sink's ([`Sink::VERSION`]): it names the functions and
+//! states in messages and decides the few rules in which the two standards differ.
 
 use super::description::{Causality, Kind, LOG_CATEGORIES, Variability, Variable};
 use super::{Category, Log, Model};
 use crate::codec::{Reader, Writer};
+use std::borrow::Cow;
 use std::cell::RefCell;
 use std::fmt;
 
-/// The result of an fmi3 call.
+/// The result of an fmi3 or fmi2 call (the two enumerations agree up to fmi2Pending, which
+/// this FMU never returns).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
     Ok,
@@ -17,36 +22,190 @@ pub enum Status {
     Fatal,
 }
 
-/// The states of the co-simulation state machine this FMU can be in (no configuration or
-/// event mode: it has no structural parameters, clocks or events for the importer).
+/// The FMI version an instance serves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+/// The names of one version's functions, arguments and types, for messages.
+#[derive(Debug)]
+pub struct Names {
+    pub standard: &'static str,
+    pub instantiate: &'static str,
+    /// The instantiation argument that must equal the model description's token.
+    pub token: &'static str,
+    pub set_debug_logging: &'static str,
+    /// The function that receives startTime and stopTime.
+    pub setup_experiment: &'static str,
+    pub enter_initialization_mode: &'static str,
+    pub exit_initialization_mode: &'static str,
+    pub terminate: &'static str,
+    pub reset: &'static str,
+    pub get_float: &'static str,
+    pub set_float: &'static str,
+    pub get_enumeration: &'static str,
+    pub set_enumeration: &'static str,
+    pub do_step: &'static str,
+    pub get_fmu_state: &'static str,
+    pub set_fmu_state: &'static str,
+    pub free_fmu_state: &'static str,
+    pub serialized_fmu_state_size: &'static str,
+    pub serialize_fmu_state: &'static str,
+    pub deserialize_fmu_state: &'static str,
+    /// The FMU-state argument of those functions.
+    pub fmu_state: &'static str,
+    pub fatal: &'static str,
+    pub float_type: &'static str,
+    pub enumeration_type: &'static str,
+}
+
+const FMI3_NAMES: Names = Names {
+    standard: "FMI 3.0",
+    instantiate: "fmi3InstantiateCoSimulation",
+    token: "instantiationToken",
+    set_debug_logging: "fmi3SetDebugLogging",
+    setup_experiment: "fmi3EnterInitializationMode",
+    enter_initialization_mode: "fmi3EnterInitializationMode",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    terminate: "fmi3Terminate",
+    reset: "fmi3Reset",
+    get_float: "fmi3GetFloat64",
+    set_float: "fmi3SetFloat64",
+    get_enumeration: "fmi3GetInt64",
+    set_enumeration: "fmi3SetInt64",
+    do_step: "fmi3DoStep",
+    get_fmu_state: "fmi3GetFMUState",
+    set_fmu_state: "fmi3SetFMUState",
+    free_fmu_state: "fmi3FreeFMUState",
+    serialized_fmu_state_size: "fmi3SerializedFMUStateSize",
+    serialize_fmu_state: "fmi3SerializeFMUState",
+    deserialize_fmu_state: "fmi3DeserializeFMUState",
+    fmu_state: "FMUState",
+    fatal: "fmi3Fatal",
+    float_type: "Float64",
+    enumeration_type: "Enumeration (accessed as Int64)",
+};
+
+const FMI2_NAMES: Names = Names {
+    standard: "FMI 2.0",
+    instantiate: "fmi2Instantiate",
+    token: "fmuGUID",
+    set_debug_logging: "fmi2SetDebugLogging",
+    setup_experiment: "fmi2SetupExperiment",
+    enter_initialization_mode: "fmi2EnterInitializationMode",
+    exit_initialization_mode: "fmi2ExitInitializationMode",
+    terminate: "fmi2Terminate",
+    reset: "fmi2Reset",
+    get_float: "fmi2GetReal",
+    set_float: "fmi2SetReal",
+    get_enumeration: "fmi2GetInteger",
+    set_enumeration: "fmi2SetInteger",
+    do_step: "fmi2DoStep",
+    get_fmu_state: "fmi2GetFMUstate",
+    set_fmu_state: "fmi2SetFMUstate",
+    free_fmu_state: "fmi2FreeFMUstate",
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize",
+    serialize_fmu_state: "fmi2SerializeFMUstate",
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate",
+    fmu_state: "FMUstate",
+    fatal: "fmi2Fatal",
+    float_type: "Real",
+    enumeration_type: "Enumeration (accessed as Integer)",
+};
+
+impl Version {
+    pub fn names(self) -> &'static Names {
+        match self {
+            Self::Fmi2 => &FMI2_NAMES,
+            Self::Fmi3 => &FMI3_NAMES,
+        }
+    }
+
+    /// Where an error leads: FMI 3 to Terminated (2.3.1), FMI 2 to its error state (4.2.4).
+    fn after_error(self) -> State {
+        match self {
+            Self::Fmi2 => State::Error,
+            Self::Fmi3 => State::Terminated,
+        }
+    }
+
+    /// Where a discarded step leaves the instance: FMI 3 in Step Mode ("the same state as
+    /// before the call"), FMI 2 in stepFailed (4.2.4).
+    fn after_discard(self) -> State {
+        match self {
+            Self::Fmi2 => State::StepFailed,
+            Self::Fmi3 => State::StepMode,
+        }
+    }
+
+    /// Where the getters are allowed: FMI 3 in every state of FMU State Settable, FMI 2
+    /// from fmi2EnterInitializationMode on ("instantiated" has no fmi2Get*, 4.2.4).
+    pub const fn get_allowed(self) -> u8 {
+        match self {
+            Self::Fmi2 => allowed::SETTABLE & !allowed::INSTANTIATED,
+            Self::Fmi3 => allowed::SETTABLE,
+        }
+    }
+
+    /// A state read from a serialized FMU state, in this version's state machine: FMI 3
+    /// has no stepFailed or error state of its own.
+    fn admit(self, state: State) -> State {
+        match (self, state) {
+            (Self::Fmi3, State::StepFailed) => State::StepMode,
+            (Self::Fmi3, State::Error) => State::Terminated,
+            _ => state,
+        }
+    }
+}
+
+/// The states of the co-simulation state machines this FMU can be in (no configuration or
+/// event mode: it has no structural parameters, clocks or events for the importer; no
+/// asynchronous step for FMI 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     Instantiated,
     InitializationMode,
+    /// FMI 3 Step Mode, FMI 2 stepComplete.
     StepMode,
     Terminated,
-    /// After fmi3Fatal: only fmi3FreeInstance is left.
+    /// After a fatal error: only freeing the instance is left.
     Broken,
+    /// FMI 2 only: after fmi2DoStep returned fmi2Discard.
+    StepFailed,
+    /// FMI 2 only: after fmi2Error (FMI 3 goes to Terminated).
+    Error,
 }
 
 impl State {
     fn bit(self) -> u8 {
         match self {
-            Self::Instantiated => 1,
-            Self::InitializationMode => 2,
-            Self::StepMode => 4,
-            Self::Terminated => 8,
+            Self::Instantiated => allowed::INSTANTIATED,
+            Self::InitializationMode => allowed::INITIALIZATION,
+            Self::StepMode => allowed::STEP,
+            Self::Terminated => allowed::TERMINATED,
             Self::Broken => 16,
+            Self::StepFailed => allowed::STEP_FAILED,
+            Self::Error => allowed::ERROR,
         }
     }
 
-    fn name(self) -> &'static str {
-        match self {
-            Self::Instantiated => "Instantiated",
-            Self::InitializationMode => "InitializationMode",
-            Self::StepMode => "StepMode",
-            Self::Terminated => "Terminated",
-            Self::Broken => "StartAndEnd (after fmi3Fatal)",
+    /// The standard's name of the state.
+    fn name(self, version: Version) -> &'static str {
+        match (version, self) {
+            (Version::Fmi3, Self::Instantiated) => "Instantiated",
+            (Version::Fmi3, Self::InitializationMode) => "InitializationMode",
+            (Version::Fmi3, Self::StepMode) => "StepMode",
+            (Version::Fmi3, Self::Terminated) => "Terminated",
+            (Version::Fmi3, Self::Broken) => "StartAndEnd (after fmi3Fatal)",
+            (Version::Fmi2, Self::Instantiated) => "instantiated",
+            (Version::Fmi2, Self::InitializationMode) => "initializationMode",
+            (Version::Fmi2, Self::StepMode) => "stepComplete",
+            (Version::Fmi2, Self::Terminated) => "terminated",
+            (Version::Fmi2, Self::Broken) => "fatal (after fmi2Fatal)",
+            (_, Self::StepFailed) => "stepFailed",
+            (_, Self::Error) => "error",
         }
     }
 
@@ -60,29 +219,43 @@ impl State {
             Self::InitializationMode,
             Self::StepMode,
             Self::Terminated,
+            Self::StepFailed,
+            Self::Error,
         ]
         .into_iter()
         .find(|s| s.code() == code)
     }
 }
 
-/// Sets of states in which a function may be called.
+/// Sets of states in which a function may be called. FMI 3 never reaches stepFailed or
+/// error, so the sets that contain them mean the same in both versions.
 pub mod allowed {
     pub const INSTANTIATED: u8 = 1;
     pub const INITIALIZATION: u8 = 2;
     pub const STEP: u8 = 4;
     pub const TERMINATED: u8 = 8;
-    /// Every state of the "FMU state settable" super state.
-    pub const SETTABLE: u8 = INSTANTIATED | INITIALIZATION | STEP | TERMINATED;
-    /// fmi3Get*: values are defined in every state; after an error only for diagnosis.
+    pub const STEP_FAILED: u8 = 32;
+    pub const ERROR: u8 = 64;
+    /// Every state but after a fatal error: FMI 3's "FMU state settable" super state, the
+    /// FMI 2 states of fmi2SetFMUstate, fmi2Reset and fmi2SetDebugLogging.
+    pub const SETTABLE: u8 =
+        INSTANTIATED | INITIALIZATION | STEP | TERMINATED | STEP_FAILED | ERROR;
+    /// fmi3Get* (FMI 2: [`super::Version::get_allowed`]).
     pub const GET: u8 = SETTABLE;
-    /// fmi3Set*: further restricted by each variable's causality and variability.
+    /// fmi3Set*, fmi2Set*: further restricted by each variable's causality and variability.
     pub const SET: u8 = INSTANTIATED | INITIALIZATION | STEP;
+    /// fmi3Terminate (Step Mode), fmi2Terminate (stepComplete, stepFailed).
+    pub const TERMINATE: u8 = STEP | STEP_FAILED;
+    /// fmi2Get*Status (stepComplete, stepFailed, terminated).
+    pub const STATUS: u8 = STEP | STEP_FAILED | TERMINATED;
 }
 
-/// A message sink provided by the importer (see [`super::export`]).
-pub trait Sink {
-    fn emit(&self, status: Status, category: &str, message: &str);
+/// A message sink provided by the importer (see [`super::export`], [`super::export2`]).
+pub trait Sink: 'static {
+    /// The FMI version of the importer's callbacks.
+    const VERSION: Version;
+
+    fn emit(&self, status: Status, category: &str, instance: &str, message: &str);
 }
 
 /// Which log categories are on.
@@ -128,10 +301,11 @@ pub struct SavedState<M> {
 /// Header of a serialized FMU state.
 const MAGIC: &[u8; 8] = b"FOREARM\0";
 /// Version of the serialized format; a blob of another version is rejected. Version 2: the
-/// controller's state holds the parameters of its design too.
+/// controller's state holds the parameters of its design too. Both FMI versions write and
+/// read it (the FMI 2 states stepFailed and error have codes of their own).
 const FORMAT_VERSION: u8 = 2;
 
-/// An instance of the FMU whose model is `M`.
+/// An instance of the FMU whose model is `M`, for the importer behind `S`.
 pub struct Instance<M: Model, S: Sink> {
     name: String,
     sink: S,
@@ -146,25 +320,19 @@ pub struct Instance<M: Model, S: Sink> {
     initialized: bool,
 }
 
-/// The variable's type, for messages.
-fn kind_name(kind: &Kind) -> &'static str {
-    match kind {
-        Kind::Float64 { .. } => "Float64",
-        Kind::Enumeration { .. } => "Enumeration (accessed as Int64)",
-    }
-}
-
 impl<M: Model, S: Sink> Instance<M, S> {
     /// Checks the instantiation token and creates the instance; Err carries the message to
     /// log through the importer's callback.
     pub fn new(name: &str, token: &str, logging_on: bool, sink: S) -> Result<Self, (S, String)> {
+        let n = S::VERSION.names();
         let expected = M::description().instantiation_token;
         if name.trim().is_empty() {
             return Err((
                 sink,
                 format!(
-                    "fmi3InstantiateCoSimulation: instanceName {name:?} is empty or white space \
-                     (FMI 3.0 requires a character that is not white space)"
+                    "{}: instanceName {name:?} is empty or white space ({} requires a \
+                     character that is not white space)",
+                    n.instantiate, n.standard
                 ),
             ));
         }
@@ -172,8 +340,9 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return Err((
                 sink,
                 format!(
-                    "fmi3InstantiateCoSimulation: instantiationToken {token:?} is not this FMU's \
-                     {expected:?}: the modelDescription.xml does not belong to this binary"
+                    "{}: {} {token:?} is not this FMU's {expected:?}: the modelDescription.xml \
+                     does not belong to this binary",
+                    n.instantiate, n.token
                 ),
             ));
         }
@@ -188,9 +357,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             time: 0.0,
             initialized: true,
         };
-        instance.trace(format_args!(
-            "fmi3InstantiateCoSimulation: {name} instantiated"
-        ));
+        instance.trace(format_args!("{}: {name} instantiated", n.instantiate));
         Ok(instance)
     }
 
@@ -200,6 +367,24 @@ impl<M: Model, S: Sink> Instance<M, S> {
 
     pub fn model(&self) -> &M {
         &self.model
+    }
+
+    /// The names of this instance's functions.
+    pub fn names(&self) -> &'static Names {
+        S::VERSION.names()
+    }
+
+    /// The name of the current state, as the instance's standard calls it.
+    pub fn state_name(&self) -> &'static str {
+        self.state.name(S::VERSION)
+    }
+
+    /// The variable's type, for messages.
+    fn kind_name(&self, kind: &Kind) -> &'static str {
+        match kind {
+            Kind::Float64 { .. } => self.names().float_type,
+            Kind::Enumeration { .. } => self.names().enumeration_type,
+        }
     }
 
     fn status_of(category: Category) -> Status {
@@ -220,23 +405,24 @@ impl<M: Model, S: Sink> Instance<M, S> {
     fn trace(&self, message: fmt::Arguments) {
         if self.filter.0[Filter::ALL] {
             self.sink
-                .emit(Status::Ok, "logAll", &format!("{}: {message}", self.name));
+                .emit(Status::Ok, "logAll", &self.name, &message.to_string());
         }
     }
 
-    /// Reports an error: logged, and the instance goes to Terminated as the standard says.
-    /// After fmi3Fatal nothing is allowed any more: every error is fatal.
+    /// Reports an error: logged, and the instance goes to the state the standard says
+    /// (FMI 3: Terminated; FMI 2: error). After a fatal error nothing is allowed any more:
+    /// every error is fatal.
     pub fn error(&mut self, message: impl fmt::Display) -> Status {
         if self.state == State::Broken {
             self.log(Category::Fatal, &message.to_string());
             return Status::Fatal;
         }
         self.log(Category::Error, &message.to_string());
-        self.state = State::Terminated;
+        self.state = S::VERSION.after_error();
         Status::Error
     }
 
-    /// Reports a fatal error: after it only fmi3FreeInstance is allowed.
+    /// Reports a fatal error: after it only freeing the instance is allowed.
     pub fn fatal(&mut self, message: impl fmt::Display) -> Status {
         self.log(Category::Fatal, &message.to_string());
         self.state = State::Broken;
@@ -251,7 +437,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
         Err(self.error(format!(
             "{function}: illegal call sequence: not allowed in state {}",
-            self.state.name()
+            self.state_name()
         )))
     }
 
@@ -261,11 +447,11 @@ impl<M: Model, S: Sink> Instance<M, S> {
         self.trace(format_args!("{function}"));
         self.error(format!(
             "{function}: not provided by this co-simulation FMU ({reason}); called in state {}",
-            self.state.name()
+            self.state_name()
         ))
     }
 
-    /// fmi3SetDebugLogging; `categories` None or empty: all of them.
+    /// fmi3SetDebugLogging, fmi2SetDebugLogging; `categories` empty: all of them.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
         if categories.is_empty() {
             self.filter = Filter([logging_on; LOG_CATEGORIES.len()]);
@@ -277,7 +463,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
                     return self.error(format!(
-                        "fmi3SetDebugLogging: unknown log category {name:?}; the categories are {}",
+                        "{}: unknown log category {name:?}; the categories are {}",
+                        self.names().set_debug_logging,
                         known.join(", ")
                     ));
                 }
@@ -286,27 +473,27 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Status::Ok
     }
 
-    pub fn enter_initialization_mode(
+    /// Checks and keeps the experiment's times (the arguments of fmi3EnterInitializationMode
+    /// and of fmi2SetupExperiment).
+    fn experiment(
         &mut self,
         tolerance: Option<f64>,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> Status {
-        if let Err(status) = self.check("fmi3EnterInitializationMode", allowed::INSTANTIATED) {
-            return status;
-        }
+    ) -> Result<(), Status> {
+        let function = self.names().setup_experiment;
         if !start_time.is_finite() {
-            return self.error(format!(
-                "fmi3EnterInitializationMode: startTime = {start_time} is not finite"
-            ));
+            return Err(self.error(format!(
+                "{function}: startTime = {start_time} is not finite"
+            )));
         }
         if let Some(stop) = stop_time
             && (stop.is_nan() || stop < start_time)
         {
-            return self.error(format!(
-                "fmi3EnterInitializationMode: stopTime = {stop} must be a number not before \
-                 startTime = {start_time}"
-            ));
+            return Err(self.error(format!(
+                "{function}: stopTime = {stop} must be a number not before startTime = \
+                 {start_time}"
+            )));
         }
         if let Some(tolerance) = tolerance {
             // The FMU's own rtol and atol parameters govern its integrator.
@@ -315,9 +502,58 @@ impl<M: Model, S: Sink> Instance<M, S> {
         self.start_time = start_time;
         self.stop_time = stop_time;
         self.time = start_time;
+        Ok(())
+    }
+
+    /// Initialization Mode at the experiment's start time.
+    fn begin_initialization(&mut self) -> Status {
         self.initialized = false;
         self.state = State::InitializationMode;
         Status::Ok
+    }
+
+    /// fmi3EnterInitializationMode: the experiment and Initialization Mode in one call.
+    pub fn enter_initialization_mode(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        let function = self.names().enter_initialization_mode;
+        if let Err(status) = self.check(function, allowed::INSTANTIATED) {
+            return status;
+        }
+        match self.experiment(tolerance, start_time, stop_time) {
+            Ok(()) => self.begin_initialization(),
+            Err(status) => status,
+        }
+    }
+
+    /// fmi2SetupExperiment: the experiment, for fmi2EnterInitializationMode. Without it the
+    /// experiment starts at 0 s and has no stop time.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
+        let function = self.names().setup_experiment;
+        if let Err(status) = self.check(function, allowed::INSTANTIATED) {
+            return status;
+        }
+        match self.experiment(tolerance, start_time, stop_time) {
+            Ok(()) => Status::Ok,
+            Err(status) => status,
+        }
+    }
+
+    /// fmi2EnterInitializationMode: Initialization Mode for the experiment set up.
+    pub fn enter_set_up_initialization_mode(&mut self) -> Status {
+        let function = self.names().enter_initialization_mode;
+        match self.check(function, allowed::INSTANTIATED) {
+            Ok(()) => self.begin_initialization(),
+            Err(status) => status,
+        }
     }
 
     /// Computes the initial state if a parameter changed since the last time.
@@ -338,11 +574,12 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(status) = self.check("fmi3ExitInitializationMode", allowed::INITIALIZATION) {
+        let function = self.names().exit_initialization_mode;
+        if let Err(status) = self.check(function, allowed::INITIALIZATION) {
             return status;
         }
         self.initialized = false;
-        if let Err(status) = self.ensure_initialized("fmi3ExitInitializationMode") {
+        if let Err(status) = self.ensure_initialized(function) {
             return status;
         }
         self.state = State::StepMode;
@@ -350,7 +587,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     pub fn terminate(&mut self) -> Status {
-        match self.check("fmi3Terminate", allowed::STEP) {
+        match self.check(self.names().terminate, allowed::TERMINATE) {
             Ok(()) => {
                 self.state = State::Terminated;
                 Status::Ok
@@ -360,7 +597,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     pub fn reset(&mut self) -> Status {
-        if let Err(status) = self.check("fmi3Reset", allowed::SETTABLE) {
+        if let Err(status) = self.check(self.names().reset, allowed::SETTABLE) {
             return status;
         }
         self.model = M::new();
@@ -388,7 +625,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return Err(self.error(format!(
                 "{function}: {} (value reference {vr}) is of type {}",
                 v.name,
-                kind_name(&v.kind)
+                self.kind_name(&v.kind)
             )));
         }
         Ok(v)
@@ -410,10 +647,13 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
     }
 
-    /// Whether `v` may be set in the current state (FMI 3.0, section 2.2.6).
+    /// Whether `v` may be set in the current state (FMI 3.0, 2.2.6; FMI 2.0, 2.2.7 and the
+    /// footnotes of 4.2.4, which keep inputs out of "instantiated").
     fn settable(&mut self, function: &str, v: &Variable) -> Result<(), Status> {
         let ok = match (v.causality, v.variability) {
-            (Causality::Input, _) => true,
+            (Causality::Input, _) => {
+                S::VERSION == Version::Fmi3 || self.state != State::Instantiated
+            }
             (Causality::Parameter, Variability::Tunable) => true,
             (Causality::Parameter, Variability::Fixed) => {
                 matches!(self.state, State::Instantiated | State::InitializationMode)
@@ -423,48 +663,71 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if ok {
             return Ok(());
         }
-        let what = match v.causality {
-            Causality::Parameter => {
-                "a fixed parameter, settable before fmi3ExitInitializationMode only"
-            }
-            Causality::Independent => "the independent variable",
-            Causality::CalculatedParameter => "a calculated parameter",
-            Causality::Output => "an output",
-            Causality::Input => unreachable!("inputs are settable"),
+        let what: Cow<str> = match v.causality {
+            Causality::Parameter => format!(
+                "a fixed parameter, settable before {} only",
+                self.names().exit_initialization_mode
+            )
+            .into(),
+            Causality::Input => format!(
+                "an input, settable from {} on",
+                self.names().enter_initialization_mode
+            )
+            .into(),
+            Causality::Independent => "the independent variable".into(),
+            Causality::CalculatedParameter => "a calculated parameter".into(),
+            Causality::Output => "an output".into(),
         };
         Err(self.error(format!(
             "{function}: {} cannot be set in state {}: it is {what}",
             v.name,
-            self.state.name()
+            self.state_name()
         )))
     }
 
     /// The state check of a getter; in initialisation mode, values computed from the
-    /// parameters (outputs, calculated parameters) are brought up to date first.
+    /// parameters (outputs, calculated parameters) are brought up to date first. FMI 2.0
+    /// (4.2.4, footnote 2) allows only those there: outputs and initial unknowns.
     fn before_get(&mut self, function: &str, vrs: &[u32]) -> Result<(), Status> {
-        self.check(function, allowed::GET)?;
-        let computed = vrs.iter().any(|&vr| {
-            M::description()
-                .variable(vr)
-                .is_some_and(|v| !matches!(v.causality, Causality::Parameter | Causality::Input))
-        });
-        if self.state == State::InitializationMode && computed {
+        self.check(function, S::VERSION.get_allowed())?;
+        if self.state != State::InitializationMode {
+            return Ok(());
+        }
+        let variables = vrs.iter().filter_map(|&vr| M::description().variable(vr));
+        let initial_unknown = |v: &Variable| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        };
+        if S::VERSION == Version::Fmi2
+            && let Some(v) = variables.clone().find(|v| !initial_unknown(v))
+        {
+            return Err(self.error(format!(
+                "{function}: {} cannot be read in state {}: FMI 2.0 allows only outputs and \
+                 initial unknowns there",
+                v.name,
+                self.state_name()
+            )));
+        }
+        let mut computed = variables.map(|v| v.causality);
+        if computed.any(|c| !matches!(c, Causality::Parameter | Causality::Input)) {
             self.ensure_initialized(function)?;
         }
         Ok(())
     }
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
-        const F: &str = "fmi3GetFloat64";
-        if let Err(status) = self.before_get(F, vrs) {
+        let f = self.names().get_float;
+        if let Err(status) = self.before_get(f, vrs) {
             return status;
         }
-        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            *value = match self.variable(F, vr, true) {
-                // The instance keeps the time (fmi3EnterInitializationMode, fmi3DoStep).
+            *value = match self.variable(f, vr, true) {
+                // The instance keeps the time (the experiment, the steps).
                 Ok(v) if v.causality == Causality::Independent => self.time,
                 Ok(_) => self.model.float64(vr),
                 Err(status) => return status,
@@ -474,15 +737,15 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Status {
-        const F: &str = "fmi3GetInt64";
-        if let Err(status) = self.before_get(F, vrs) {
+        let f = self.names().get_enumeration;
+        if let Err(status) = self.before_get(f, vrs) {
             return status;
         }
-        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            if let Err(status) = self.variable(F, vr, false) {
+            if let Err(status) = self.variable(f, vr, false) {
                 return status;
             }
             *value = self.model.int64(vr);
@@ -490,29 +753,29 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Status::Ok
     }
 
-    /// fmi3SetFloat64: every value is checked before any is applied. Non-finite values and
-    /// parameters outside their range are errors; inputs outside theirs are clamped with a
-    /// warning.
+    /// fmi3SetFloat64, fmi2SetReal: every value is checked before any is applied.
+    /// Non-finite values and parameters outside their range are errors; inputs outside
+    /// theirs are clamped with a warning.
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: &str = "fmi3SetFloat64";
-        if let Err(status) = self.check(F, allowed::SET) {
+        let f = self.names().set_float;
+        if let Err(status) = self.check(f, allowed::SET) {
             return status;
         }
-        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
         let mut accepted = Vec::with_capacity(vrs.len());
         let mut status = Status::Ok;
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = match self.variable(F, vr, true) {
+            let v = match self.variable(f, vr, true) {
                 Ok(v) => v,
                 Err(status) => return status,
             };
-            if let Err(status) = self.settable(F, v) {
+            if let Err(status) = self.settable(f, v) {
                 return status;
             }
             if !value.is_finite() {
-                return self.error(format!("{F}: {} = {value} is not finite", v.name));
+                return self.error(format!("{f}: {} = {value} is not finite", v.name));
             }
             let (min, max) = (
                 v.min().unwrap_or(f64::NEG_INFINITY),
@@ -522,7 +785,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             if !(min..=max).contains(&value) {
                 if v.causality != Causality::Input {
                     return self.error(format!(
-                        "{F}: {} = {value} is outside its range [{min}, {max}]",
+                        "{f}: {} = {value} is outside its range [{min}, {max}]",
                         v.name
                     ));
                 }
@@ -530,7 +793,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
                 self.log(
                     Category::Warning,
                     &format!(
-                        "{F}: {} = {value} is outside its range [{min}, {max}]: clamped to {clamped}",
+                        "{f}: {} = {value} is outside its range [{min}, {max}]: clamped to {clamped}",
                         v.name
                     ),
                 );
@@ -548,20 +811,21 @@ impl<M: Model, S: Sink> Instance<M, S> {
         status
     }
 
+    /// fmi3SetInt64, fmi2SetInteger: Enumeration values, each an item of its type.
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Status {
-        const F: &str = "fmi3SetInt64";
-        if let Err(status) = self.check(F, allowed::SET) {
+        let f = self.names().set_enumeration;
+        if let Err(status) = self.check(f, allowed::SET) {
             return status;
         }
-        if let Err(status) = self.check_counts(F, vrs.len(), values.len()) {
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = match self.variable(F, vr, false) {
+            let v = match self.variable(f, vr, false) {
                 Ok(v) => v,
                 Err(status) => return status,
             };
-            if let Err(status) = self.settable(F, v) {
+            if let Err(status) = self.settable(f, v) {
                 return status;
             }
             let Kind::Enumeration { declared_type, .. } = v.kind else {
@@ -575,7 +839,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
                     .map(|(k, (item, _))| format!("{} = {item}", k + 1))
                     .collect();
                 return self.error(format!(
-                    "{F}: {} = {value} is not an item of {} ({})",
+                    "{f}: {} = {value} is not an item of {} ({})",
                     v.name,
                     declared_type.name,
                     items.join(", ")
@@ -589,16 +853,16 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Status::Ok
     }
 
-    /// fmi3DoStep from `t` over `h`; returns the status and lastSuccessfulTime. An
-    /// integration failure is fmi3Discard with the model as it was before the call.
+    /// A doStep from `t` over `h`; returns the status and lastSuccessfulTime. An
+    /// integration failure is a discard with the model as it was before the call.
     pub fn do_step(&mut self, t: f64, h: f64) -> (Status, f64) {
-        const F: &str = "fmi3DoStep";
-        if let Err(status) = self.check(F, allowed::STEP) {
+        let f = self.names().do_step;
+        if let Err(status) = self.check(f, allowed::STEP) {
             return (status, self.time);
         }
         if !t.is_finite() || !h.is_finite() || h <= 0.0 {
             let status = self.error(format!(
-                "{F}: currentCommunicationPoint = {t}, communicationStepSize = {h}: the step \
+                "{f}: currentCommunicationPoint = {t}, communicationStepSize = {h}: the step \
                  must be finite and positive"
             ));
             return (status, self.time);
@@ -606,7 +870,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         let tolerance = 1e-9 * self.time.abs().max(1.0);
         if (t - self.time).abs() > tolerance {
             let status = self.error(format!(
-                "{F}: currentCommunicationPoint = {t} s does not match the instance's time {} s",
+                "{f}: currentCommunicationPoint = {t} s does not match the instance's time {} s",
                 self.time
             ));
             return (status, self.time);
@@ -617,7 +881,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             && target > stop + 1e-9 * stop.abs().max(1.0)
         {
             let status = self.error(format!(
-                "{F}: the step to {target} s passes the stopTime {stop} s"
+                "{f}: the step to {target} s passes the stopTime {stop} s"
             ));
             return (status, self.time);
         }
@@ -632,10 +896,11 @@ impl<M: Model, S: Sink> Instance<M, S> {
             }
             Err(failure) => {
                 self.model = before;
+                self.state = S::VERSION.after_discard();
                 self.log(
                     Category::Discard,
                     &format!(
-                        "{F}: the step from {t} s to {target} s was discarded: {}; the state stays \
+                        "{f}: the step from {t} s to {target} s was discarded: {}; the state stays \
                          at {t} s",
                         failure.0
                     ),
@@ -645,9 +910,20 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
     }
 
-    /// A copy of the current state for fmi3GetFMUState.
+    /// The instance's time: where the last completed step ended (fmi2LastSuccessfulTime).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// A request this FMU has no answer to: logged, a discard, the state unchanged.
+    pub fn discard(&mut self, message: impl fmt::Display) -> Status {
+        self.log(Category::Discard, &message.to_string());
+        Status::Discard
+    }
+
+    /// A copy of the current state for fmi3GetFMUState, fmi2GetFMUstate.
     pub fn save(&mut self) -> Result<SavedState<M>, Status> {
-        self.check("fmi3GetFMUState", allowed::SETTABLE)?;
+        self.check(self.names().get_fmu_state, allowed::SETTABLE)?;
         Ok(SavedState {
             model: self.model.clone(),
             state: self.state,
@@ -658,9 +934,9 @@ impl<M: Model, S: Sink> Instance<M, S> {
         })
     }
 
-    /// fmi3SetFMUState.
+    /// fmi3SetFMUState, fmi2SetFMUstate.
     pub fn restore(&mut self, saved: &SavedState<M>) -> Status {
-        if let Err(status) = self.check("fmi3SetFMUState", allowed::SETTABLE) {
+        if let Err(status) = self.check(self.names().set_fmu_state, allowed::SETTABLE) {
             return status;
         }
         self.model = saved.model.clone();
@@ -674,7 +950,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
 
     /// The serialized form of a saved state: header, payload, CRC-32.
     pub fn serialize(&mut self, saved: &SavedState<M>) -> Result<Vec<u8>, Status> {
-        self.check("fmi3SerializeFMUState", allowed::SETTABLE)?;
+        self.check(self.names().serialize_fmu_state, allowed::SETTABLE)?;
         let mut payload = Vec::new();
         saved.model.encode(&mut payload);
         let mut out = Vec::with_capacity(payload.len() + 128);
@@ -693,14 +969,18 @@ impl<M: Model, S: Sink> Instance<M, S> {
         Ok(out)
     }
 
-    /// Reads a serialized state; a truncated, corrupted or foreign blob is an error.
+    /// Reads a serialized state, of either FMI version; a truncated, corrupted or foreign
+    /// blob is an error.
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<SavedState<M>, Status> {
-        const F: &str = "fmi3DeserializeFMUState";
-        self.check(F, allowed::SETTABLE)?;
+        let f = self.names().deserialize_fmu_state;
+        self.check(f, allowed::SETTABLE)?;
         match Self::parse(bytes) {
-            Ok(saved) => Ok(saved),
+            Ok(saved) => Ok(SavedState {
+                state: S::VERSION.admit(saved.state),
+                ..saved
+            }),
             Err(reason) => {
-                Err(self.error(format!("{F}: rejected {} bytes: {reason}", bytes.len())))
+                Err(self.error(format!("{f}: rejected {} bytes: {reason}", bytes.len())))
             }
         }
     }
@@ -768,11 +1048,11 @@ impl<M: Model, S: Sink> Instance<M, S> {
 impl<M: Model, S: Sink> Instance<M, S> {
     fn log(&self, category: Category, message: &str) {
         if self.filter.enabled(category) {
-            let text = format!("{}: {message}", self.name);
             self.sink.emit(
                 Self::status_of(category),
                 Self::category_name(category),
-                &text,
+                &self.name,
+                message,
             );
         }
     }
@@ -806,14 +1086,22 @@ mod tests {
 
     type Messages = Rc<RefCell<Vec<(Status, String, String)>>>;
 
+    /// Keeps every message; an FMI 3 importer, or an FMI 2 one for `FMI2 = true`.
     #[derive(Clone, Default)]
-    struct Recorder(Messages);
+    struct Recording<const FMI2: bool>(Messages);
 
-    impl Sink for Recorder {
-        fn emit(&self, status: Status, category: &str, message: &str) {
-            self.0
-                .borrow_mut()
-                .push((status, category.to_owned(), message.to_owned()));
+    type Recorder = Recording<false>;
+    type Recorder2 = Recording<true>;
+
+    impl<const FMI2: bool> Sink for Recording<FMI2> {
+        const VERSION: Version = if FMI2 { Version::Fmi2 } else { Version::Fmi3 };
+
+        fn emit(&self, status: Status, category: &str, instance: &str, message: &str) {
+            self.0.borrow_mut().push((
+                status,
+                category.to_owned(),
+                format!("{instance}: {message}"),
+            ));
         }
     }
 

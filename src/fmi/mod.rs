@@ -1,10 +1,15 @@
-//! The FMI 3.0 co-simulation layer shared by the project's FMUs, after the Reference-FMUs:
-//! [`instance`] holds every fmi3 entry point's logic with the standard's allowed-state checks,
-//! [`export_fmi3`](crate::export_fmi3) exports the C symbols for one [`Model`], and each FMU is
-//! a variable table ([`description`]) plus a [`Model`] that maps it onto the core.
+//! The FMI layer shared by the project's FMUs, after the Reference-FMUs: one core and one
+//! variable table per FMU, served as FMI 3.0 and FMI 2.0 co-simulation from the same shared
+//! library. [`instance`] holds every entry point's logic with both standards' allowed-state
+//! checks, [`export_fmi3`](crate::export_fmi3) and [`export_fmi2`](crate::export_fmi2)
+//! export the C symbols for one [`Model`] (the fmi3* and fmi2* names do not clash), and each
+//! FMU is a variable table ([`description`], which writes both model descriptions) plus a
+//! [`Model`] that maps it onto the core.
 
+pub mod boundary;
 pub mod description;
 pub mod export;
+pub mod export2;
 pub mod instance;
 pub mod lqr;
 pub mod plant;
@@ -41,7 +46,7 @@ pub struct StepFailure(pub String);
 
 /// An FMU's model behind the shared layer. The layer has already checked every value
 /// reference, type, range and state before it calls a setter.
-pub trait Model: Clone {
+pub trait Model: Clone + 'static {
     /// The variable table and the rest of the model description.
     fn description() -> &'static Description;
 

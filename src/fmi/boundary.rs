@@ -1,0 +1,483 @@
+//! What the FMI 3 and FMI 2 C boundaries ([`super::export`], [`super::export2`]) share: the
+//! registry of live instances, the handle that owns an instance's FMU states, panics turned
+//! into fatal errors, and raw pointers checked and turned into slices and strings. With
+//! those two modules, the only `unsafe` code.
+
+use super::Model;
+use super::instance::{Instance, SavedState, Sink, State, Status, allowed};
+use std::any::TypeId;
+use std::collections::HashMap;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Mutex;
+
+/// What an instance pointer (`fmi3Instance`, `fmi2Component`) points to: the instance and
+/// the FMU states it handed out.
+pub struct Handle<M: Model, S: Sink> {
+    pub instance: Instance<M, S>,
+    states: Vec<*mut SavedState<M>>,
+}
+
+/// Addresses of the live instances of this library, with the type of each handle (an FMI 3
+/// and an FMI 2 instance of the same model are different types), so that a dangling,
+/// foreign or other-version pointer is refused instead of followed.
+static LIVE: Mutex<Option<HashMap<usize, TypeId>>> = Mutex::new(None);
+
+fn live() -> std::sync::MutexGuard<'static, Option<HashMap<usize, TypeId>>> {
+    LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// A C string without interior NULs.
+pub fn c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', " ")).expect("NULs replaced")
+}
+
+/// Boxes `instance` and registers its address; returns the pointer for the importer.
+pub fn register<M: Model, S: Sink>(instance: Instance<M, S>) -> *mut c_void {
+    let pointer = Box::into_raw(Box::new(Handle {
+        instance,
+        states: Vec::new(),
+    }));
+    live()
+        .get_or_insert_with(HashMap::new)
+        .insert(pointer as usize, TypeId::of::<Handle<M, S>>());
+    pointer.cast()
+}
+
+/// The handle behind `instance`, if it is a live instance of this library of this type.
+///
+/// # Safety
+/// `instance` is null, or a pointer this library returned and has not freed.
+unsafe fn handle<'a, M: Model, S: Sink>(instance: *mut c_void) -> Option<&'a mut Handle<M, S>> {
+    let known = live()
+        .as_ref()
+        .and_then(|map| map.get(&(instance as usize)).copied())
+        == Some(TypeId::of::<Handle<M, S>>());
+    // SAFETY: a registered address of this type is a live Box<Handle<M, S>>.
+    known.then(|| unsafe { &mut *instance.cast::<Handle<M, S>>() })
+}
+
+/// Frees the instance behind `instance` and its FMU states; ignores anything else (null, a
+/// freed or foreign pointer), as both standards' fmiFreeInstance do for null.
+///
+/// # Safety
+/// As [`handle`].
+pub unsafe fn free<M: Model, S: Sink>(instance: *mut c_void) {
+    let removed = {
+        let mut live = live();
+        let removed = live.as_mut().is_some_and(|map| {
+            map.get(&(instance as usize)) == Some(&TypeId::of::<Handle<M, S>>())
+                && map.remove(&(instance as usize)).is_some()
+        });
+        // Dropped with the last instance: importers (fmpy) unload the library after each
+        // free, and a table that outlived it would be lost at dlclose.
+        if live.as_ref().is_some_and(HashMap::is_empty) {
+            *live = None;
+        }
+        removed
+    };
+    if removed {
+        // SAFETY: the address was registered by `register` and is removed now, once.
+        let handle = unsafe { Box::from_raw(instance.cast::<Handle<M, S>>()) };
+        for state in &handle.states {
+            // SAFETY: each registered state is a live Box this instance allocated.
+            drop(unsafe { Box::from_raw(*state) });
+        }
+    }
+}
+
+/// The message of a panic payload.
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `body` on the instance: a null or unknown instance is an error (with nobody to log
+/// to), a panic a fatal error.
+///
+/// # Safety
+/// As [`handle`].
+pub unsafe fn run<M: Model, S: Sink>(
+    instance: *mut c_void,
+    function: &str,
+    body: impl FnOnce(&mut Handle<M, S>) -> Status,
+) -> Status {
+    // SAFETY: as this function's contract.
+    let Some(h) = (unsafe { handle::<M, S>(instance) }) else {
+        return Status::Error;
+    };
+    let pointer: *mut Handle<M, S> = h;
+    match catch_unwind(AssertUnwindSafe(|| body(h))) {
+        Ok(status) => status,
+        Err(payload) => {
+            // SAFETY: the handle outlives the call; the body's borrow ended with the panic.
+            let h = unsafe { &mut *pointer };
+            let message = panic_message(payload.as_ref());
+            h.instance
+                .fatal(format!("{function}: internal error: {message}"))
+        }
+    }
+}
+
+/// The state an instance is in, for tests of the state machines.
+///
+/// # Safety
+/// As [`handle`].
+pub unsafe fn state_of<M: Model, S: Sink>(instance: *mut c_void) -> Option<State> {
+    // SAFETY: as this function's contract.
+    unsafe { handle::<M, S>(instance) }.map(|h| h.instance.state())
+}
+
+/// A slice from a C array; None if the pointer is null while `n > 0`.
+///
+/// # Safety
+/// A non-null `pointer` points to `n` valid elements.
+pub unsafe fn slice<'a, T>(pointer: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if pointer.is_null() {
+        None
+    } else {
+        // SAFETY: as this function's contract.
+        Some(unsafe { std::slice::from_raw_parts(pointer, n) })
+    }
+}
+
+/// A mutable slice from a C array; None if the pointer is null while `n > 0`.
+///
+/// # Safety
+/// A non-null `pointer` points to `n` valid, writable elements.
+pub unsafe fn slice_mut<'a, T>(pointer: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if pointer.is_null() {
+        None
+    } else {
+        // SAFETY: as this function's contract.
+        Some(unsafe { std::slice::from_raw_parts_mut(pointer, n) })
+    }
+}
+
+/// A UTF-8 string from a C string; None if null or not UTF-8.
+///
+/// # Safety
+/// A non-null `pointer` is a NUL-terminated string.
+pub unsafe fn text<'a>(pointer: *const c_char) -> Option<&'a str> {
+    if pointer.is_null() {
+        return None;
+    }
+    // SAFETY: as this function's contract.
+    unsafe { CStr::from_ptr(pointer) }.to_str().ok()
+}
+
+/// The category names of fmiSetDebugLogging, then the call.
+///
+/// # Safety
+/// As [`handle`]; `categories` points to `n` C strings when `n > 0`.
+pub unsafe fn set_debug_logging<M: Model, S: Sink>(
+    instance: *mut c_void,
+    logging_on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Status {
+    let function = S::VERSION.names().set_debug_logging;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            let i = &mut h.instance;
+            if let Err(status) = i.check(function, allowed::SETTABLE) {
+                return status;
+            }
+            let Some(pointers) = slice(categories, n) else {
+                return i.error(format!("{function}: categories is null"));
+            };
+            let mut names = Vec::with_capacity(n);
+            for &p in pointers {
+                match text(p) {
+                    Some(name) => names.push(name),
+                    None => return i.error(format!("{function}: a category is null or not UTF-8")),
+                }
+            }
+            i.set_debug_logging(logging_on, &names)
+        })
+    }
+}
+
+/// A getter or setter of a type this FMU has no variables of: fine for zero value
+/// references in the `allowed` states.
+///
+/// # Safety
+/// As [`handle`]; `value_references` points to `n_value_references` elements or is null.
+pub unsafe fn no_variables_of_type<M: Model, S: Sink>(
+    instance: *mut c_void,
+    function: &str,
+    allowed: u8,
+    n_value_references: usize,
+    value_references: *const u32,
+) -> Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            let i = &mut h.instance;
+            if let Err(status) = i.check(function, allowed) {
+                return status;
+            }
+            if n_value_references == 0 {
+                return Status::Ok;
+            }
+            let first = slice(value_references, n_value_references).map(|v| v[0]);
+            i.error(format!(
+                "{function}: this FMU has no variable of that type (value reference {})",
+                first.map_or("null".into(), |vr| vr.to_string())
+            ))
+        })
+    }
+}
+
+/// A function this FMU does not provide, for `reason`: logged, an error.
+///
+/// # Safety
+/// As [`handle`].
+pub unsafe fn unsupported<M: Model, S: Sink>(
+    instance: *mut c_void,
+    function: &str,
+    reason: &str,
+) -> Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            h.instance.unsupported(function, reason)
+        })
+    }
+}
+
+impl<M: Model, S: Sink> Handle<M, S> {
+    fn owns(&self, state: *mut c_void) -> bool {
+        self.states.contains(&state.cast())
+    }
+
+    /// Stores `saved` in `*slot`: into the state already there if it is one of this
+    /// instance's, else in a new one.
+    ///
+    /// # Safety
+    /// `slot` is valid for reads and writes.
+    unsafe fn store(
+        &mut self,
+        function: &str,
+        slot: *mut *mut c_void,
+        saved: SavedState<M>,
+    ) -> Status {
+        // SAFETY: as this function's contract.
+        let existing = unsafe { *slot };
+        if existing.is_null() {
+            let pointer = Box::into_raw(Box::new(saved));
+            self.states.push(pointer);
+            // SAFETY: as this function's contract.
+            unsafe { *slot = pointer.cast() };
+            Status::Ok
+        } else if self.owns(existing) {
+            // SAFETY: an owned state is a live Box<SavedState<M>>.
+            unsafe { *existing.cast::<SavedState<M>>() = saved };
+            Status::Ok
+        } else {
+            let argument = self.instance.names().fmu_state;
+            self.instance.error(format!(
+                "{function}: *{argument} is not null and not a state of this instance"
+            ))
+        }
+    }
+
+    /// The state behind `state` if this instance handed it out.
+    fn saved(&mut self, function: &str, state: *mut c_void) -> Result<SavedState<M>, Status> {
+        if self.owns(state) {
+            // SAFETY: an owned state is a live Box<SavedState<M>>.
+            Ok(unsafe { &*state.cast::<SavedState<M>>() }.clone())
+        } else {
+            let argument = self.instance.names().fmu_state;
+            Err(self.instance.error(format!(
+                "{function}: {argument} is not a state of this instance"
+            )))
+        }
+    }
+}
+
+/// fmiGetFMUState.
+///
+/// # Safety
+/// As [`handle`]; `state` is null or valid for reads and writes.
+pub unsafe fn get_fmu_state<M: Model, S: Sink>(
+    instance: *mut c_void,
+    state: *mut *mut c_void,
+) -> Status {
+    let names = S::VERSION.names();
+    let function = names.get_fmu_state;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            if state.is_null() {
+                return h
+                    .instance
+                    .error(format!("{function}: {} is null", names.fmu_state));
+            }
+            match h.instance.save() {
+                Ok(saved) => h.store(function, state, saved),
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// fmiSetFMUState.
+///
+/// # Safety
+/// As [`handle`].
+pub unsafe fn set_fmu_state<M: Model, S: Sink>(
+    instance: *mut c_void,
+    state: *mut c_void,
+) -> Status {
+    let function = S::VERSION.names().set_fmu_state;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| match h.saved(function, state) {
+            Ok(saved) => h.instance.restore(&saved),
+            Err(status) => status,
+        })
+    }
+}
+
+/// fmiFreeFMUState: a null state (or pointer to one) is ignored.
+///
+/// # Safety
+/// As [`handle`]; `state` is null or valid for reads and writes.
+pub unsafe fn free_fmu_state<M: Model, S: Sink>(
+    instance: *mut c_void,
+    state: *mut *mut c_void,
+) -> Status {
+    let names = S::VERSION.names();
+    let function = names.free_fmu_state;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            if let Err(status) = h.instance.check(function, allowed::SETTABLE) {
+                return status;
+            }
+            if state.is_null() || (*state).is_null() {
+                return Status::Ok;
+            }
+            let pointer = *state;
+            if !h.owns(pointer) {
+                return h.instance.error(format!(
+                    "{function}: {} is not a state of this instance",
+                    names.fmu_state
+                ));
+            }
+            h.states.retain(|&s| s != pointer.cast());
+            drop(Box::from_raw(pointer.cast::<SavedState<M>>()));
+            *state = std::ptr::null_mut();
+            Status::Ok
+        })
+    }
+}
+
+/// fmiSerializedFMUStateSize.
+///
+/// # Safety
+/// As [`handle`]; `size` is null or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model, S: Sink>(
+    instance: *mut c_void,
+    state: *mut c_void,
+    size: *mut usize,
+) -> Status {
+    let function = S::VERSION.names().serialized_fmu_state_size;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            let saved = match h.saved(function, state) {
+                Ok(saved) => saved,
+                Err(status) => return status,
+            };
+            if size.is_null() {
+                return h.instance.error(format!("{function}: size is null"));
+            }
+            match h.instance.serialize(&saved) {
+                Ok(bytes) => {
+                    *size = bytes.len();
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// fmiSerializeFMUState.
+///
+/// # Safety
+/// As [`handle`]; `bytes` points to `size` writable bytes or is null.
+pub unsafe fn serialize_fmu_state<M: Model, S: Sink>(
+    instance: *mut c_void,
+    state: *mut c_void,
+    bytes: *mut u8,
+    size: usize,
+) -> Status {
+    let function = S::VERSION.names().serialize_fmu_state;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            let saved = match h.saved(function, state) {
+                Ok(saved) => saved,
+                Err(status) => return status,
+            };
+            let data = match h.instance.serialize(&saved) {
+                Ok(data) => data,
+                Err(status) => return status,
+            };
+            match slice_mut(bytes, size) {
+                Some(out) if out.len() == data.len() => {
+                    out.copy_from_slice(&data);
+                    Status::Ok
+                }
+                Some(_) => h.instance.error(format!(
+                    "{function}: the buffer holds {size} bytes, the state needs {}",
+                    data.len()
+                )),
+                None => h.instance.error(format!(
+                    "{function}: serializedState is null (size = {size})"
+                )),
+            }
+        })
+    }
+}
+
+/// fmiDeserializeFMUState.
+///
+/// # Safety
+/// As [`handle`]; `bytes` points to `size` bytes or is null; `state` is null or valid for
+/// reads and writes.
+pub unsafe fn deserialize_fmu_state<M: Model, S: Sink>(
+    instance: *mut c_void,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> Status {
+    let names = S::VERSION.names();
+    let function = names.deserialize_fmu_state;
+    // SAFETY: as this function's contract.
+    unsafe {
+        run::<M, S>(instance, function, |h| {
+            let (Some(data), false) = (slice(bytes, size), state.is_null()) else {
+                return h.instance.error(format!(
+                    "{function}: serializedState or {} is null",
+                    names.fmu_state
+                ));
+            };
+            match h.instance.deserialize(data) {
+                Ok(saved) => h.store(function, state, saved),
+                Err(status) => status,
+            }
+        })
+    }
+}

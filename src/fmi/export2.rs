@@ -1,0 +1,889 @@
+//! The FMI 2 C boundary: every fmi2 function of fmi2Functions.h for one [`Model`], mapped
+//! onto the same [`Instance`] as the FMI 3 functions: fmi2Real is Float64, fmi2Integer
+//! carries the Enumeration values, fmi2SetupExperiment and fmi2EnterInitializationMode
+//! together do what fmi3EnterInitializationMode does, and the instance's version
+//! ([`Version::Fmi2`]) gives the FMI 2.0 state machine (error and stepFailed states, no
+//! fmi2Get in "instantiated"). Co-simulation only: the Model Exchange functions, the
+//! derivatives and the asynchronous step are refused with an error naming the capability
+//! flag. [`export_fmi2!`](crate::export_fmi2) instantiates the symbols in an FMU's cdylib.
+
+use super::Model;
+use super::boundary::{self, c_string, run, slice, slice_mut, text};
+use super::instance::{Instance, Sink, State, Status, Version, allowed};
+use fmi_sys::fmi2::*;
+use std::ffi::c_char;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// The importer's logger and environment, copied from its fmi2CallbackFunctions (the
+/// struct itself lives only during fmi2Instantiate).
+pub struct Callbacks {
+    environment: fmi2ComponentEnvironment,
+    logger: fmi2CallbackLogger,
+}
+
+fn status_code(status: Status) -> fmi2Status {
+    match status {
+        Status::Ok => fmi2Status_fmi2OK,
+        Status::Warning => fmi2Status_fmi2Warning,
+        Status::Discard => fmi2Status_fmi2Discard,
+        Status::Error => fmi2Status_fmi2Error,
+        Status::Fatal => fmi2Status_fmi2Fatal,
+    }
+}
+
+impl Sink for Callbacks {
+    const VERSION: Version = Version::Fmi2;
+
+    /// The logger takes a printf format: the message goes as one, every `%` doubled.
+    fn emit(&self, status: Status, category: &str, instance: &str, message: &str) {
+        if let Some(logger) = self.logger {
+            let instance = c_string(instance);
+            let category = c_string(category);
+            let message = c_string(&message.replace('%', "%%"));
+            // SAFETY: the importer gave this logger for this environment; the strings live
+            // until it returns, and the format has no conversion left.
+            unsafe {
+                logger(
+                    self.environment,
+                    instance.as_ptr(),
+                    status_code(status),
+                    category.as_ptr(),
+                    message.as_ptr(),
+                )
+            }
+        }
+    }
+}
+
+/// Runs `body` on the instance: a null or unknown component is fmi2Error, a panic
+/// fmi2Fatal.
+///
+/// # Safety
+/// `c` is null, or a pointer this library returned and has not freed.
+pub unsafe fn with<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    body: impl FnOnce(&mut Instance<M, Callbacks>) -> Status,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe { run::<M, Callbacks>(c, function, |h| body(&mut h.instance)) })
+}
+
+pub fn get_types_platform() -> *const c_char {
+    fmi2TypesPlatform.as_ptr().cast()
+}
+
+pub fn get_version() -> *const c_char {
+    fmi2Version.as_ptr().cast()
+}
+
+/// fmi2Instantiate: a co-simulation instance, or null with a message. Without
+/// `functions` there is nobody to tell why.
+///
+/// # Safety
+/// Pointers are null or valid as the standard requires.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: as this function's contract: a valid struct during this call.
+    let functions = unsafe { *functions };
+    let callbacks = Callbacks {
+        environment: functions.componentEnvironment,
+        logger: functions.logger,
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: as this function's contract.
+        let (name, guid) = unsafe { (text(instance_name), text(fmu_guid)) };
+        let (Some(name), Some(guid)) = (name, guid) else {
+            callbacks.emit(
+                Status::Error,
+                "logStatusError",
+                "fmi2Instantiate",
+                "instanceName and fmuGUID must be UTF-8 strings",
+            );
+            return std::ptr::null_mut();
+        };
+        if fmu_type != fmi2Type_fmi2CoSimulation {
+            callbacks.emit(
+                Status::Error,
+                "logStatusError",
+                name,
+                &format!(
+                    "fmi2Instantiate: fmuType = {fmu_type} is not fmi2CoSimulation: this FMU \
+                     provides co-simulation only"
+                ),
+            );
+            return std::ptr::null_mut();
+        }
+        match Instance::<M, Callbacks>::new(name, guid, logging_on != 0, callbacks) {
+            Ok(instance) => boundary::register(instance),
+            Err((callbacks, message)) => {
+                callbacks.emit(Status::Error, "logStatusError", name, &message);
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi2FreeInstance: frees the instance and its FMU states; null is ignored.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    // SAFETY: as this function's contract.
+    unsafe { boundary::free::<M, Callbacks>(c) }
+}
+
+/// # Safety
+/// As [`with`]; `categories` points to `n` C strings when `n > 0`.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe {
+        boundary::set_debug_logging::<M, Callbacks>(c, logging_on != 0, n, categories)
+    })
+}
+
+/// # Safety
+/// As [`with`].
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, "fmi2SetupExperiment", |i| {
+            i.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        })
+    }
+}
+
+/// A call that only changes the state: EnterInitializationMode, ExitInitializationMode,
+/// Terminate, Reset.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn transition<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    call: fn(&mut Instance<M, Callbacks>) -> Status,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe { with::<M>(c, function, call) }
+}
+
+/// Why this FMU provides a function in no state, for the message of [`unsupported`].
+pub mod reason {
+    pub const NO_DIRECTIONAL_DERIVATIVE: &str = "providesDirectionalDerivative = false";
+    pub const NO_INPUT_INTERPOLATION: &str = "canInterpolateInputs = false";
+    pub const NO_OUTPUT_DERIVATIVES: &str = "maxOutputDerivativeOrder = 0";
+    pub const SYNCHRONOUS: &str = "canRunAsynchronuously = false: fmi2DoStep never returns \
+                                   fmi2Pending, so there is no step in progress to cancel";
+    pub const MODEL_EXCHANGE: &str = "a Model Exchange function";
+}
+
+/// A function this FMU does not provide, for `reason`: logged, fmi2Error.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, reason: &str) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe { boundary::unsupported::<M, Callbacks>(c, function, reason) })
+}
+
+/// fmi2GetBoolean, fmi2GetString, fmi2SetBoolean, fmi2SetString: this FMU has no such
+/// variables; fine for nvr = 0 in the `allowed` states.
+///
+/// # Safety
+/// As [`with`]; `vrs` points to `nvr` elements or is null.
+pub unsafe fn no_variables_of_type<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    allowed: u8,
+    nvr: usize,
+    vrs: *const fmi2ValueReference,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe {
+        boundary::no_variables_of_type::<M, Callbacks>(c, function, allowed, nvr, vrs)
+    })
+}
+
+/// The states of fmi2Get* (not "instantiated").
+pub const GET: u8 = Version::Fmi2.get_allowed();
+
+/// The value references and values of a get or set call (one count for both), checked for
+/// null pointers.
+macro_rules! arrays2 {
+    ($i:expr, $function:expr, $vrs:expr, $nvr:expr, $values:expr, $slice:ident) => {{
+        // The caller's unsafe block: both arrays have nvr elements, or are null.
+        match (slice($vrs, $nvr), $slice($values, $nvr)) {
+            (Some(vrs), Some(values)) => (vrs, values),
+            _ => {
+                return $i.error(format!(
+                    "{}: vr or value is null with nvr = {}",
+                    $function, $nvr
+                ));
+            }
+        }
+    }};
+}
+
+/// # Safety
+/// As [`with`]; both arrays have `nvr` elements, or are null.
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vrs: *const fmi2ValueReference,
+    nvr: usize,
+    values: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, "fmi2GetReal", |i| {
+            let (vrs, values) = arrays2!(i, "fmi2GetReal", vrs, nvr, values, slice_mut);
+            i.get_float64(vrs, values)
+        })
+    }
+}
+
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vrs: *const fmi2ValueReference,
+    nvr: usize,
+    values: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, "fmi2SetReal", |i| {
+            let (vrs, values) = arrays2!(i, "fmi2SetReal", vrs, nvr, values, slice);
+            i.set_float64(vrs, values)
+        })
+    }
+}
+
+/// fmi2GetInteger: the Enumeration variables' values (their items are numbered from 1).
+///
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vrs: *const fmi2ValueReference,
+    nvr: usize,
+    values: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, "fmi2GetInteger", |i| {
+            let (vrs, values) = arrays2!(i, "fmi2GetInteger", vrs, nvr, values, slice_mut);
+            let mut wide = vec![0; nvr];
+            let status = i.get_int64(vrs, &mut wide);
+            if status == Status::Ok {
+                for (value, &item) in values.iter_mut().zip(&wide) {
+                    *value = fmi2Integer::try_from(item).expect("enumeration items are few");
+                }
+            }
+            status
+        })
+    }
+}
+
+/// fmi2SetInteger: values of Enumeration variables.
+///
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vrs: *const fmi2ValueReference,
+    nvr: usize,
+    values: *const fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, "fmi2SetInteger", |i| {
+            let (vrs, values) = arrays2!(i, "fmi2SetInteger", vrs, nvr, values, slice);
+            let wide: Vec<i64> = values.iter().map(|&v| i64::from(v)).collect();
+            i.set_int64(vrs, &wide)
+        })
+    }
+}
+
+/// fmi2DoStep. noSetFMUStatePriorToCurrentPoint changes nothing: every state stays
+/// restorable.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, "fmi2DoStep", |i| {
+            i.do_step(current_communication_point, communication_step_size)
+                .0
+        })
+    }
+}
+
+/// What an fmi2Get*Status call asks (fmi2StatusKind).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+}
+
+impl StatusKind {
+    const ALL: [(fmi2StatusKind, Self, &'static str); 4] = [
+        (
+            fmi2StatusKind_fmi2DoStepStatus,
+            Self::DoStepStatus,
+            "fmi2DoStepStatus",
+        ),
+        (
+            fmi2StatusKind_fmi2PendingStatus,
+            Self::PendingStatus,
+            "fmi2PendingStatus",
+        ),
+        (
+            fmi2StatusKind_fmi2LastSuccessfulTime,
+            Self::LastSuccessfulTime,
+            "fmi2LastSuccessfulTime",
+        ),
+        (
+            fmi2StatusKind_fmi2Terminated,
+            Self::Terminated,
+            "fmi2Terminated",
+        ),
+    ];
+
+    fn from_code(code: fmi2StatusKind) -> Option<Self> {
+        Self::ALL.iter().find(|k| k.0 == code).map(|k| k.1)
+    }
+
+    fn name(self) -> &'static str {
+        Self::ALL.iter().find(|k| k.1 == self).map_or("", |k| k.2)
+    }
+}
+
+/// The answer of an fmi2Get*Status call, or why there is none.
+pub enum Answer<T> {
+    Value(T),
+    /// fmi2Discard, with the reason (FMI 2.0, 4.2.3: "If a status is required which cannot
+    /// be retrieved by the slave it returns fmi2Discard").
+    None(&'static str),
+}
+
+/// An fmi2Get*Status call: the state and the arguments checked, then `answer` for the
+/// kind asked.
+///
+/// # Safety
+/// As [`with`]; `value` is null or writable.
+pub unsafe fn status<M: Model, T>(
+    c: fmi2Component,
+    function: &str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M, Callbacks>, StatusKind) -> Answer<T>,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, function, |i| {
+            if let Err(status) = i.check(function, allowed::STATUS) {
+                return status;
+            }
+            let Some(kind) = StatusKind::from_code(kind) else {
+                return i.error(format!("{function}: s = {kind} is not an fmi2StatusKind"));
+            };
+            if value.is_null() {
+                return i.error(format!("{function}: value is null"));
+            }
+            match answer(i, kind) {
+                Answer::Value(v) => {
+                    *value = v;
+                    Status::Ok
+                }
+                Answer::None(why) => i.discard(format!("{function}({}): {why}", kind.name())),
+            }
+        })
+    }
+}
+
+/// Why a status kind has no answer.
+pub mod no_answer {
+    pub const SYNCHRONOUS: &str = "defined while fmi2DoStep is pending; this FMU steps \
+                                   synchronously (canRunAsynchronuously = false)";
+    pub const OTHER_TYPE: &str = "not a status of this function's type";
+    pub const NO_INTEGER_STATUS: &str = "FMI 2.0 defines no Integer status";
+}
+
+/// Exports every fmi2 function of fmi2Functions.h (FMI 2.0.4) for the model type `$model`,
+/// in a module `fmi2_functions`, each checked at compile time against `fmi-sys`'s function
+/// type.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        pub mod fmi2_functions {
+            use $crate::fmi::export2 as x;
+            use $crate::fmi::export2::fmi_sys_types::*;
+            use $crate::fmi::export2::{Answer, StatusKind, no_answer};
+            use $crate::fmi::instance::{Instance, allowed};
+
+            type Model = $model;
+
+            macro_rules! check {
+                ($name:ident, $ty:ident) => {
+                    const _: $ty = Some($name);
+                };
+            }
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
+                x::get_types_platform()
+            }
+            check!(fmi2GetTypesPlatform, fmi2GetTypesPlatformTYPE);
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
+                x::get_version()
+            }
+            check!(fmi2GetVersion, fmi2GetVersionTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                logging_on: fmi2Boolean,
+                n: usize,
+                categories: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { x::set_debug_logging::<Model>(c, logging_on, n, categories) }
+            }
+            check!(fmi2SetDebugLogging, fmi2SetDebugLoggingTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instance_name: fmi2String,
+                fmu_type: fmi2Type,
+                fmu_guid: fmi2String,
+                _fmu_resource_location: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                _visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe { x::instantiate::<Model>(instance_name, fmu_type, fmu_guid, functions, logging_on) }
+            }
+            check!(fmi2Instantiate, fmi2InstantiateTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { x::free_instance::<Model>(c) }
+            }
+            check!(fmi2FreeInstance, fmi2FreeInstanceTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tolerance_defined: fmi2Boolean,
+                tolerance: fmi2Real,
+                start_time: fmi2Real,
+                stop_time_defined: fmi2Boolean,
+                stop_time: fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    x::setup_experiment::<Model>(
+                        c,
+                        tolerance_defined,
+                        tolerance,
+                        start_time,
+                        stop_time_defined,
+                        stop_time,
+                    )
+                }
+            }
+            check!(fmi2SetupExperiment, fmi2SetupExperimentTYPE);
+
+            $crate::export_fmi2!(@transition fmi2EnterInitializationMode, fmi2EnterInitializationModeTYPE, Instance::enter_set_up_initialization_mode);
+            $crate::export_fmi2!(@transition fmi2ExitInitializationMode, fmi2ExitInitializationModeTYPE, Instance::exit_initialization_mode);
+            $crate::export_fmi2!(@transition fmi2Terminate, fmi2TerminateTYPE, Instance::terminate);
+            $crate::export_fmi2!(@transition fmi2Reset, fmi2ResetTYPE, Instance::reset);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { x::get_real::<Model>(c, vr, nvr, value) }
+            }
+            check!(fmi2GetReal, fmi2GetRealTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { x::get_integer::<Model>(c, vr, nvr, value) }
+            }
+            check!(fmi2GetInteger, fmi2GetIntegerTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { x::set_real::<Model>(c, vr, nvr, value) }
+            }
+            check!(fmi2SetReal, fmi2SetRealTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { x::set_integer::<Model>(c, vr, nvr, value) }
+            }
+            check!(fmi2SetInteger, fmi2SetIntegerTYPE);
+
+            $crate::export_fmi2!(@no_type fmi2GetBoolean, fmi2GetBooleanTYPE, *mut fmi2Boolean, x::GET);
+            $crate::export_fmi2!(@no_type fmi2GetString, fmi2GetStringTYPE, *mut fmi2String, x::GET);
+            $crate::export_fmi2!(@no_type fmi2SetBoolean, fmi2SetBooleanTYPE, *const fmi2Boolean, allowed::SET);
+            $crate::export_fmi2!(@no_type fmi2SetString, fmi2SetStringTYPE, *const fmi2String, allowed::SET);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+                unsafe { x::get_fmu_state::<Model>(c, state) }
+            }
+            check!(fmi2GetFMUstate, fmi2GetFMUstateTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+                unsafe { x::set_fmu_state::<Model>(c, state) }
+            }
+            check!(fmi2SetFMUstate, fmi2SetFMUstateTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+                unsafe { x::free_fmu_state::<Model>(c, state) }
+            }
+            check!(fmi2FreeFMUstate, fmi2FreeFMUstateTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                unsafe { x::serialized_fmu_state_size::<Model>(c, state, size) }
+            }
+            check!(fmi2SerializedFMUstateSize, fmi2SerializedFMUstateSizeTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                state: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                unsafe { x::serialize_fmu_state::<Model>(c, state, bytes, size) }
+            }
+            check!(fmi2SerializeFMUstate, fmi2SerializeFMUstateTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                state: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { x::deserialize_fmu_state::<Model>(c, bytes, size, state) }
+            }
+            check!(fmi2DeSerializeFMUstate, fmi2DeSerializeFMUstateTYPE);
+
+            $crate::export_fmi2!(@unsupported fmi2GetDirectionalDerivative, fmi2GetDirectionalDerivativeTYPE, (_unknowns: *const fmi2ValueReference, _n_unknowns: usize, _knowns: *const fmi2ValueReference, _n_knowns: usize, _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real), NO_DIRECTIONAL_DERIVATIVE);
+
+            $crate::export_fmi2!(@unsupported fmi2EnterEventMode, fmi2EnterEventModeTYPE, (), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2NewDiscreteStates, fmi2NewDiscreteStatesTYPE, (_event_info: *mut fmi2EventInfo), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2EnterContinuousTimeMode, fmi2EnterContinuousTimeModeTYPE, (), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2CompletedIntegratorStep, fmi2CompletedIntegratorStepTYPE, (_no_set_fmu_state_prior: fmi2Boolean, _enter_event_mode: *mut fmi2Boolean, _terminate_simulation: *mut fmi2Boolean), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2SetTime, fmi2SetTimeTYPE, (_time: fmi2Real), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2SetContinuousStates, fmi2SetContinuousStatesTYPE, (_x: *const fmi2Real, _nx: usize), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2GetDerivatives, fmi2GetDerivativesTYPE, (_derivatives: *mut fmi2Real, _nx: usize), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2GetEventIndicators, fmi2GetEventIndicatorsTYPE, (_indicators: *mut fmi2Real, _ni: usize), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2GetContinuousStates, fmi2GetContinuousStatesTYPE, (_x: *mut fmi2Real, _nx: usize), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@unsupported fmi2GetNominalsOfContinuousStates, fmi2GetNominalsOfContinuousStatesTYPE, (_x_nominal: *mut fmi2Real, _nx: usize), MODEL_EXCHANGE);
+
+            $crate::export_fmi2!(@unsupported fmi2SetRealInputDerivatives, fmi2SetRealInputDerivativesTYPE, (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real), NO_INPUT_INTERPOLATION);
+            $crate::export_fmi2!(@unsupported fmi2GetRealOutputDerivatives, fmi2GetRealOutputDerivativesTYPE, (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real), NO_OUTPUT_DERIVATIVES);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                current_communication_point: fmi2Real,
+                communication_step_size: fmi2Real,
+                _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { x::do_step::<Model>(c, current_communication_point, communication_step_size) }
+            }
+            check!(fmi2DoStep, fmi2DoStepTYPE);
+
+            $crate::export_fmi2!(@unsupported fmi2CancelStep, fmi2CancelStepTYPE, (), SYNCHRONOUS);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe {
+                    x::status::<Model, _>(c, "fmi2GetStatus", s, value, |_, kind| match kind {
+                        StatusKind::DoStepStatus => Answer::None(no_answer::SYNCHRONOUS),
+                        _ => Answer::None(no_answer::OTHER_TYPE),
+                    })
+                }
+            }
+            check!(fmi2GetStatus, fmi2GetStatusTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    x::status::<Model, _>(c, "fmi2GetRealStatus", s, value, |i, kind| match kind {
+                        StatusKind::LastSuccessfulTime => Answer::Value(i.time()),
+                        _ => Answer::None(no_answer::OTHER_TYPE),
+                    })
+                }
+            }
+            check!(fmi2GetRealStatus, fmi2GetRealStatusTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe {
+                    x::status::<Model, _>(c, "fmi2GetIntegerStatus", s, value, |_, _| {
+                        Answer::None(no_answer::NO_INTEGER_STATUS)
+                    })
+                }
+            }
+            check!(fmi2GetIntegerStatus, fmi2GetIntegerStatusTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // fmi2Terminated: the slave never asks to end the simulation.
+                unsafe {
+                    x::status::<Model, _>(c, "fmi2GetBooleanStatus", s, value, |_, kind| match kind {
+                        StatusKind::Terminated => Answer::Value(0),
+                        _ => Answer::None(no_answer::OTHER_TYPE),
+                    })
+                }
+            }
+            check!(fmi2GetBooleanStatus, fmi2GetBooleanStatusTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe {
+                    x::status::<Model, _>(c, "fmi2GetStringStatus", s, value, |_, kind| match kind {
+                        StatusKind::PendingStatus => Answer::None(no_answer::SYNCHRONOUS),
+                        _ => Answer::None(no_answer::OTHER_TYPE),
+                    })
+                }
+            }
+            check!(fmi2GetStringStatus, fmi2GetStringStatusTYPE);
+        }
+    };
+    (@transition $name:ident, $ty:ident, $call:path) => {
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi2Component) -> fmi2Status {
+            unsafe { x::transition::<Model>(c, stringify!($name), $call) }
+        }
+        check!($name, $ty);
+    };
+    (@unsupported $name:ident, $ty:ident, ($($arg:ident: $arg_ty:ty),*), $reason:ident) => {
+        /// Not provided by this FMU: logs and returns fmi2Error.
+        ///
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $arg_ty),*) -> fmi2Status {
+            unsafe { x::unsupported::<Model>(c, stringify!($name), x::reason::$reason) }
+        }
+        check!($name, $ty);
+    };
+    (@no_type $name:ident, $ty:ident, $values:ty, $allowed:expr) => {
+        /// This FMU has no variables of this type.
+        ///
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            _value: $values,
+        ) -> fmi2Status {
+            unsafe { x::no_variables_of_type::<Model>(c, stringify!($name), $allowed, nvr, vr) }
+        }
+        check!($name, $ty);
+    };
+}
+
+/// The fmi-sys types the exported functions use, for [`export_fmi2!`].
+pub mod fmi_sys_types {
+    pub use fmi_sys::fmi2::*;
+}
+
+/// # Safety
+/// As [`with`]; `state` is null or valid for reads and writes.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe { boundary::get_fmu_state::<M, Callbacks>(c, state) })
+}
+
+/// # Safety
+/// As [`with`].
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe { boundary::set_fmu_state::<M, Callbacks>(c, state) })
+}
+
+/// # Safety
+/// As [`with`]; `state` is null or valid for reads and writes.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe { boundary::free_fmu_state::<M, Callbacks>(c, state) })
+}
+
+/// # Safety
+/// As [`with`]; `size` is null or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    status_code(unsafe { boundary::serialized_fmu_state_size::<M, Callbacks>(c, state, size) })
+}
+
+/// # Safety
+/// As [`with`]; `bytes` points to `size` writable bytes or is null.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    // SAFETY: as this function's contract (fmi2Byte is a C char: the same bytes).
+    status_code(unsafe {
+        boundary::serialize_fmu_state::<M, Callbacks>(c, state, bytes.cast(), size)
+    })
+}
+
+/// # Safety
+/// As [`with`]; `bytes` points to `size` bytes or is null; `state` is null or valid for
+/// reads and writes.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: as this function's contract (fmi2Byte is a C char: the same bytes).
+    status_code(unsafe {
+        boundary::deserialize_fmu_state::<M, Callbacks>(c, bytes.cast(), size, state)
+    })
+}
+
+/// The state an instance is in, for tests of the state machine.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn state_of<M: Model>(c: fmi2Component) -> Option<State> {
+    // SAFETY: as this function's contract.
+    unsafe { boundary::state_of::<M, Callbacks>(c) }
+}
