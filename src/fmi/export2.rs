@@ -391,7 +391,7 @@ impl StatusKind {
 }
 
 /// The answer of an fmi2Get*Status call, or why there is none.
-pub enum Answer<T> {
+enum Answer<T> {
     Value(T),
     /// fmi2Discard, with the reason (FMI 2.0, 4.2.3: "If a status is required which cannot
     /// be retrieved by the slave it returns fmi2Discard").
@@ -403,7 +403,7 @@ pub enum Answer<T> {
 ///
 /// # Safety
 /// As [`with`]; `value` is null or writable.
-pub unsafe fn status<M: Model, T>(
+unsafe fn status<M: Model, T>(
     c: fmi2Component,
     function: &str,
     kind: fmi2StatusKind,
@@ -434,11 +434,102 @@ pub unsafe fn status<M: Model, T>(
 }
 
 /// Why a status kind has no answer.
-pub mod no_answer {
+mod no_answer {
     pub const SYNCHRONOUS: &str = "defined while fmi2DoStep is pending; this FMU steps \
                                    synchronously (canRunAsynchronuously = false)";
     pub const OTHER_TYPE: &str = "not a status of this function's type";
     pub const NO_INTEGER_STATUS: &str = "FMI 2.0 defines no Integer status";
+}
+
+/// fmi2GetStatus: fmi2DoStepStatus only means something after fmi2Pending.
+///
+/// # Safety
+/// As [`with`]; `value` is null or writable.
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        status::<M, _>(c, "fmi2GetStatus", s, value, |_, kind| match kind {
+            StatusKind::DoStepStatus => Answer::None(no_answer::SYNCHRONOUS),
+            _ => Answer::None(no_answer::OTHER_TYPE),
+        })
+    }
+}
+
+/// fmi2GetRealStatus: fmi2LastSuccessfulTime, where the last completed step ended (after
+/// a discarded step: where it started).
+///
+/// # Safety
+/// As [`with`]; `value` is null or writable.
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        status::<M, _>(c, "fmi2GetRealStatus", s, value, |i, kind| match kind {
+            StatusKind::LastSuccessfulTime => Answer::Value(i.time()),
+            _ => Answer::None(no_answer::OTHER_TYPE),
+        })
+    }
+}
+
+/// fmi2GetIntegerStatus: FMI 2.0 has no such status.
+///
+/// # Safety
+/// As [`with`]; `value` is null or writable.
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        status::<M, _>(c, "fmi2GetIntegerStatus", s, value, |_, _| {
+            Answer::None(no_answer::NO_INTEGER_STATUS)
+        })
+    }
+}
+
+/// fmi2GetBooleanStatus: fmi2Terminated is false, the slave never asks to end the
+/// simulation.
+///
+/// # Safety
+/// As [`with`]; `value` is null or writable.
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        status::<M, _>(c, "fmi2GetBooleanStatus", s, value, |_, kind| match kind {
+            StatusKind::Terminated => Answer::Value(0),
+            _ => Answer::None(no_answer::OTHER_TYPE),
+        })
+    }
+}
+
+/// fmi2GetStringStatus: fmi2PendingStatus only means something after fmi2Pending.
+///
+/// # Safety
+/// As [`with`]; `value` is null or writable.
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        status::<M, _>(c, "fmi2GetStringStatus", s, value, |_, kind| match kind {
+            StatusKind::PendingStatus => Answer::None(no_answer::SYNCHRONOUS),
+            _ => Answer::None(no_answer::OTHER_TYPE),
+        })
+    }
 }
 
 /// Exports every fmi2 function of fmi2Functions.h (FMI 2.0.4) for the model type `$model`,
@@ -450,7 +541,6 @@ macro_rules! export_fmi2 {
         pub mod fmi2_functions {
             use $crate::fmi::export2 as x;
             use $crate::fmi::export2::fmi_sys_types::*;
-            use $crate::fmi::export2::{Answer, StatusKind, no_answer};
             use $crate::fmi::instance::{Instance, allowed};
 
             type Model = $model;
@@ -697,12 +787,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Status,
             ) -> fmi2Status {
-                unsafe {
-                    x::status::<Model, _>(c, "fmi2GetStatus", s, value, |_, kind| match kind {
-                        StatusKind::DoStepStatus => Answer::None(no_answer::SYNCHRONOUS),
-                        _ => Answer::None(no_answer::OTHER_TYPE),
-                    })
-                }
+                unsafe { x::get_status::<Model>(c, s, value) }
             }
             check!(fmi2GetStatus, fmi2GetStatusTYPE);
 
@@ -714,12 +799,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    x::status::<Model, _>(c, "fmi2GetRealStatus", s, value, |i, kind| match kind {
-                        StatusKind::LastSuccessfulTime => Answer::Value(i.time()),
-                        _ => Answer::None(no_answer::OTHER_TYPE),
-                    })
-                }
+                unsafe { x::get_real_status::<Model>(c, s, value) }
             }
             check!(fmi2GetRealStatus, fmi2GetRealStatusTYPE);
 
@@ -731,11 +811,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe {
-                    x::status::<Model, _>(c, "fmi2GetIntegerStatus", s, value, |_, _| {
-                        Answer::None(no_answer::NO_INTEGER_STATUS)
-                    })
-                }
+                unsafe { x::get_integer_status::<Model>(c, s, value) }
             }
             check!(fmi2GetIntegerStatus, fmi2GetIntegerStatusTYPE);
 
@@ -747,13 +823,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                // fmi2Terminated: the slave never asks to end the simulation.
-                unsafe {
-                    x::status::<Model, _>(c, "fmi2GetBooleanStatus", s, value, |_, kind| match kind {
-                        StatusKind::Terminated => Answer::Value(0),
-                        _ => Answer::None(no_answer::OTHER_TYPE),
-                    })
-                }
+                unsafe { x::get_boolean_status::<Model>(c, s, value) }
             }
             check!(fmi2GetBooleanStatus, fmi2GetBooleanStatusTYPE);
 
@@ -765,12 +835,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe {
-                    x::status::<Model, _>(c, "fmi2GetStringStatus", s, value, |_, kind| match kind {
-                        StatusKind::PendingStatus => Answer::None(no_answer::SYNCHRONOUS),
-                        _ => Answer::None(no_answer::OTHER_TYPE),
-                    })
-                }
+                unsafe { x::get_string_status::<Model>(c, s, value) }
             }
             check!(fmi2GetStringStatus, fmi2GetStringStatusTYPE);
         }
@@ -886,4 +951,312 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 pub unsafe fn state_of<M: Model>(c: fmi2Component) -> Option<State> {
     // SAFETY: as this function's contract.
     unsafe { boundary::state_of::<M, Callbacks>(c) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::export;
+    use crate::fmi::plant::{self, PlantModel};
+    use fmi_sys::fmi2::logger::callback_logger_handler;
+    use std::cell::RefCell;
+    use std::ffi::CString;
+    use std::ptr::{null, null_mut};
+
+    thread_local! {
+        /// (instance name, level, text) of every message this thread's instances logged.
+        static LOGGED: RefCell<Vec<(String, log::Level, String)>> = const { RefCell::new(Vec::new()) };
+    }
+
+    /// The `log` records of fmi-sys's C logger, kept per thread.
+    struct Capture;
+
+    impl log::Log for Capture {
+        fn enabled(&self, _: &log::Metadata) -> bool {
+            true
+        }
+
+        fn log(&self, record: &log::Record) {
+            let entry = (
+                record.target().to_owned(),
+                record.level(),
+                record.args().to_string(),
+            );
+            LOGGED.with(|logged| logged.borrow_mut().push(entry));
+        }
+
+        fn flush(&self) {}
+    }
+
+    static CAPTURE: Capture = Capture;
+
+    /// Callbacks whose logger formats like printf (fmi-sys's variadic C handler).
+    fn callbacks() -> fmi2CallbackFunctions {
+        // A second call in the same process finds the logger set: fine.
+        let _ = log::set_logger(&CAPTURE);
+        log::set_max_level(log::LevelFilter::Trace);
+        fmi2CallbackFunctions {
+            logger: Some(callback_logger_handler),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: null_mut(),
+        }
+    }
+
+    fn logged() -> Vec<(String, log::Level, String)> {
+        LOGGED.with(|logged| logged.borrow().clone())
+    }
+
+    fn new_component(name: &str, fmu_type: fmi2Type, guid: &str) -> fmi2Component {
+        let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
+        let functions = callbacks();
+        // SAFETY: valid strings and callbacks for the duration of the call.
+        unsafe { instantiate::<PlantModel>(name.as_ptr(), fmu_type, guid.as_ptr(), &functions, 0) }
+    }
+
+    /// A plant instance in stepComplete at t = 1 ms.
+    fn stepping(name: &str) -> fmi2Component {
+        let c = new_component(
+            name,
+            fmi2Type_fmi2CoSimulation,
+            plant::DESCRIPTION.instantiation_token,
+        );
+        assert!(!c.is_null());
+        // SAFETY: a live component.
+        unsafe {
+            assert_eq!(
+                setup_experiment::<PlantModel>(c, 0, 0.0, 0.0, 0, 0.0),
+                fmi2Status_fmi2OK
+            );
+            let enter = transition::<PlantModel>(
+                c,
+                "fmi2EnterInitializationMode",
+                Instance::enter_set_up_initialization_mode,
+            );
+            assert_eq!(enter, fmi2Status_fmi2OK);
+            let exit = transition::<PlantModel>(
+                c,
+                "fmi2ExitInitializationMode",
+                Instance::exit_initialization_mode,
+            );
+            assert_eq!(exit, fmi2Status_fmi2OK);
+            assert_eq!(do_step::<PlantModel>(c, 0.0, 1e-3), fmi2Status_fmi2OK);
+        }
+        c
+    }
+
+    #[test]
+    fn the_logger_gets_the_instance_name_and_a_message_printf_leaves_alone() {
+        let sink = Callbacks {
+            environment: null_mut(),
+            logger: callbacks().logger,
+        };
+        sink.emit(
+            Status::Warning,
+            "logStatusWarning",
+            "arm",
+            "12.00 % of %s, %d%%",
+        );
+        let last = logged().pop().unwrap();
+        assert_eq!(
+            last,
+            ("arm".into(), log::Level::Warn, "12.00 % of %s, %d%%".into())
+        );
+    }
+
+    #[test]
+    fn instantiation_refuses_model_exchange_a_foreign_guid_and_no_callbacks() {
+        let token = plant::DESCRIPTION.instantiation_token;
+        assert!(new_component("me", fmi2Type_fmi2ModelExchange, token).is_null());
+        let (name, _, text) = logged().pop().unwrap();
+        assert_eq!(name, "me");
+        assert!(text.contains("co-simulation only"), "{text}");
+        assert!(new_component("other", fmi2Type_fmi2CoSimulation, "{0}").is_null());
+        assert!(
+            logged()
+                .pop()
+                .unwrap()
+                .2
+                .contains("fmi2Instantiate: fmuGUID \"{0}\"")
+        );
+        assert!(new_component(" ", fmi2Type_fmi2CoSimulation, token).is_null());
+        assert!(logged().pop().unwrap().2.contains("instanceName"));
+        let name = CString::new("x").unwrap();
+        let guid = CString::new(token).unwrap();
+        // SAFETY: valid strings; no callbacks at all.
+        let c = unsafe {
+            instantiate::<PlantModel>(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                0,
+            )
+        };
+        assert!(c.is_null());
+    }
+
+    /// The library holds FMI 3 instances and FMI 2 components side by side: neither is
+    /// taken for the other.
+    #[test]
+    fn a_component_of_one_version_is_refused_by_the_other() {
+        let c = stepping("fmi2");
+        let mut value = f64::NAN;
+        // SAFETY: a live FMI 2 component, passed where FMI 3 expects an instance.
+        unsafe {
+            let status = export::get_float64::<PlantModel>(c, &plant::ANGLE, 1, &mut value, 1);
+            assert_eq!(status, fmi_sys::fmi3::fmi3Status_fmi3Error);
+            assert_eq!(export::state_of::<PlantModel>(c), None);
+            assert_eq!(state_of::<PlantModel>(c), Some(State::StepMode));
+            assert_eq!(
+                get_real::<PlantModel>(c, &plant::ANGLE, 1, &mut value),
+                fmi2Status_fmi2OK
+            );
+            free_instance::<PlantModel>(c);
+            assert_eq!(state_of::<PlantModel>(c), None);
+        }
+    }
+
+    #[test]
+    fn integers_carry_the_enumerations() {
+        let c = new_component(
+            "enums",
+            fmi2Type_fmi2CoSimulation,
+            plant::DESCRIPTION.instantiation_token,
+        );
+        let vrs = [plant::FORMULATION_VR, plant::INITIALIZATION_VR];
+        // SAFETY: a live component; two value references, two values.
+        unsafe {
+            assert_eq!(
+                set_integer::<PlantModel>(c, vrs.as_ptr(), 2, [1, 2].as_ptr()),
+                fmi2Status_fmi2OK
+            );
+            assert_eq!(
+                set_integer::<PlantModel>(c, vrs.as_ptr(), 1, [4].as_ptr()),
+                fmi2Status_fmi2Error
+            );
+            assert!(
+                logged()
+                    .pop()
+                    .unwrap()
+                    .2
+                    .contains("fmi2SetInteger: formulation = 4 is not an item")
+            );
+            assert_eq!(state_of::<PlantModel>(c), Some(State::Error));
+            let mut values = [0; 2];
+            assert_eq!(
+                get_integer::<PlantModel>(c, vrs.as_ptr(), 2, values.as_mut_ptr()),
+                fmi2Status_fmi2OK
+            );
+            assert_eq!(values, [1, 2], "the rejected call changed nothing");
+            assert_eq!(
+                get_integer::<PlantModel>(c, vrs.as_ptr(), 2, null_mut()),
+                fmi2Status_fmi2Error
+            );
+            assert!(
+                logged()
+                    .pop()
+                    .unwrap()
+                    .2
+                    .contains("vr or value is null with nvr = 2")
+            );
+            free_instance::<PlantModel>(c);
+        }
+    }
+
+    /// fmi2Get*Status (4.2.3): after a discarded step the last successful time is the
+    /// step's start and the slave does not ask to terminate; what it cannot tell is
+    /// fmi2Discard; a kind that is none or a null value is fmi2Error.
+    #[test]
+    fn status_queries_after_a_discarded_step() {
+        let c = stepping("status");
+        // SAFETY: a live component; each value pointer is writable or null.
+        unsafe {
+            let moment = [1e300];
+            assert_eq!(
+                set_real::<PlantModel>(c, &plant::EXTERNAL_MOMENT, 1, moment.as_ptr()),
+                fmi2Status_fmi2OK
+            );
+            assert_eq!(do_step::<PlantModel>(c, 1e-3, 1e-3), fmi2Status_fmi2Discard);
+            assert_eq!(state_of::<PlantModel>(c), Some(State::StepFailed));
+            let mut time = f64::NAN;
+            let status =
+                get_real_status::<PlantModel>(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time);
+            assert_eq!((status, time), (fmi2Status_fmi2OK, 1e-3));
+            let mut terminated = 1;
+            let status =
+                get_boolean_status::<PlantModel>(c, fmi2StatusKind_fmi2Terminated, &mut terminated);
+            assert_eq!((status, terminated), (fmi2Status_fmi2OK, 0));
+            let mut step_status = fmi2Status_fmi2Pending;
+            let status =
+                get_status::<PlantModel>(c, fmi2StatusKind_fmi2DoStepStatus, &mut step_status);
+            assert_eq!(status, fmi2Status_fmi2Discard);
+            assert!(
+                logged()
+                    .pop()
+                    .unwrap()
+                    .2
+                    .contains("fmi2GetStatus(fmi2DoStepStatus)")
+            );
+            let mut text: fmi2String = null();
+            let status =
+                get_string_status::<PlantModel>(c, fmi2StatusKind_fmi2PendingStatus, &mut text);
+            assert_eq!((status, text), (fmi2Status_fmi2Discard, null()));
+            let mut integer = 7;
+            let status =
+                get_integer_status::<PlantModel>(c, fmi2StatusKind_fmi2Terminated, &mut integer);
+            assert_eq!((status, integer), (fmi2Status_fmi2Discard, 7));
+            assert_eq!(
+                state_of::<PlantModel>(c),
+                Some(State::StepFailed),
+                "a discard keeps the state"
+            );
+            assert_eq!(
+                get_real_status::<PlantModel>(c, 42, &mut time),
+                fmi2Status_fmi2Error
+            );
+            assert!(
+                logged()
+                    .pop()
+                    .unwrap()
+                    .2
+                    .contains("s = 42 is not an fmi2StatusKind")
+            );
+            free_instance::<PlantModel>(c);
+            let c = stepping("status");
+            let status =
+                get_real_status::<PlantModel>(c, fmi2StatusKind_fmi2LastSuccessfulTime, null_mut());
+            assert_eq!(status, fmi2Status_fmi2Error);
+            free_instance::<PlantModel>(c);
+        }
+    }
+
+    #[test]
+    fn a_panic_is_fatal_and_every_later_call_too() {
+        let c = stepping("panic");
+        // SAFETY: a live component.
+        unsafe {
+            let status = with::<PlantModel>(c, "fmi2DoStep", |_| panic!("a test panic"));
+            assert_eq!(status, fmi2Status_fmi2Fatal);
+            assert!(
+                logged()
+                    .pop()
+                    .unwrap()
+                    .2
+                    .contains("fmi2DoStep: internal error: a test panic")
+            );
+            assert_eq!(state_of::<PlantModel>(c), Some(State::Broken));
+            let reset = transition::<PlantModel>(c, "fmi2Reset", Instance::reset);
+            assert_eq!(reset, fmi2Status_fmi2Fatal);
+            assert!(
+                logged()
+                    .pop()
+                    .unwrap()
+                    .2
+                    .contains("fatal (after fmi2Fatal)")
+            );
+            free_instance::<PlantModel>(c);
+        }
+    }
 }

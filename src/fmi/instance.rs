@@ -1541,4 +1541,389 @@ mod tests {
         assert_eq!(i.set_debug_logging(true, &["logNonsense"]), Status::Error);
         assert!(last(&messages).contains("unknown log category \"logNonsense\""));
     }
+
+    // --- FMI 2.0 ---------------------------------------------------------------------------
+
+    fn instance2() -> (Instance<PlantModel, Recorder2>, Messages) {
+        let recorder = Recorder2::default();
+        let messages = recorder.0.clone();
+        let token = plant::DESCRIPTION.instantiation_token;
+        let instance = Instance::new("fmi2", token, false, recorder)
+            .map_err(|(_, message)| message)
+            .unwrap();
+        (instance, messages)
+    }
+
+    /// An FMI 2 plant instance brought to `state` by the calls FMI 2.0 (4.2.4) leads
+    /// through: stepComplete after one step, stepFailed after a discarded step, error after
+    /// an illegal call.
+    fn reach2(state: State) -> (Instance<PlantModel, Recorder2>, Messages) {
+        let (mut i, messages) = instance2();
+        if state == State::Instantiated {
+            return (i, messages);
+        }
+        assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(i.enter_set_up_initialization_mode(), Status::Ok);
+        if state == State::InitializationMode {
+            return (i, messages);
+        }
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        assert_eq!(i.do_step(0.0, 1e-3).0, Status::Ok);
+        match state {
+            State::StepMode => {}
+            State::StepFailed => {
+                assert_eq!(
+                    i.set_float64(&[plant::EXTERNAL_MOMENT], &[1e300]),
+                    Status::Ok
+                );
+                // A step the integrator cannot make (an absurd moment) is discarded.
+                assert_eq!(i.do_step(1e-3, 1e-3).0, Status::Discard);
+            }
+            State::Terminated => assert_eq!(i.terminate(), Status::Ok),
+            State::Error => assert_eq!(i.enter_set_up_initialization_mode(), Status::Error),
+            _ => unreachable!("not an FMI 2 state of this FMU"),
+        }
+        assert_eq!(i.state(), state);
+        (i, messages)
+    }
+
+    const FMI2_STATES: [State; 6] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepMode,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
+    type Call2 = fn(&mut Instance<PlantModel, Recorder2>) -> Status;
+
+    /// The rows of the FMI 2.0.4 co-simulation table (4.2.4) that the instance decides: the
+    /// states a call is allowed in (footnotes 2, 3, 6, 7, 8 resolved for the variable
+    /// used) and the state it leads to. Every other cell must be fmi2Error naming the
+    /// function and the state, and lead to the error state.
+    #[test]
+    fn fmi2_calls_follow_the_standards_table() {
+        use State::*;
+        let all: &[State] = &FMI2_STATES;
+        let rows: [(&str, Call2, &[State], Option<State>); 16] = [
+            (
+                "fmi2SetupExperiment",
+                |i| i.setup_experiment(None, 0.0, None),
+                &[Instantiated],
+                None,
+            ),
+            (
+                "fmi2EnterInitializationMode",
+                |i| i.enter_set_up_initialization_mode(),
+                &[Instantiated],
+                Some(InitializationMode),
+            ),
+            (
+                "fmi2ExitInitializationMode",
+                |i| i.exit_initialization_mode(),
+                &[InitializationMode],
+                Some(StepMode),
+            ),
+            (
+                "fmi2Terminate",
+                |i| i.terminate(),
+                &[StepMode, StepFailed],
+                Some(Terminated),
+            ),
+            ("fmi2Reset", |i| i.reset(), all, Some(Instantiated)),
+            // Footnote 2 (an output), 8 and 7: every state but instantiated.
+            (
+                "fmi2GetReal",
+                |i| i.get_float64(&[plant::ANGLE], &mut [0.0]),
+                &[InitializationMode, StepMode, StepFailed, Terminated, Error],
+                None,
+            ),
+            // An Enumeration parameter: footnote 2 excludes it in initializationMode.
+            (
+                "fmi2GetInteger",
+                |i| i.get_int64(&[plant::FORMULATION_VR], &mut [0]),
+                &[StepMode, StepFailed, Terminated, Error],
+                None,
+            ),
+            // Footnotes 1, 3, 6: an input from initializationMode on until stepComplete.
+            (
+                "fmi2SetReal",
+                |i| i.set_float64(&[plant::U1], &[0.5]),
+                &[InitializationMode, StepMode],
+                None,
+            ),
+            // A fixed parameter: initial = exact (1, 3), not tunable (6).
+            (
+                "fmi2SetReal",
+                |i| i.set_float64(&[plant::HAND_MASS], &[1.0]),
+                &[Instantiated, InitializationMode],
+                None,
+            ),
+            (
+                "fmi2SetInteger",
+                |i| i.set_int64(&[plant::FORMULATION_VR], &[1]),
+                &[Instantiated, InitializationMode],
+                None,
+            ),
+            (
+                "fmi2DoStep",
+                |i| {
+                    let t = i.time();
+                    i.do_step(t, 1e-3).0
+                },
+                &[StepMode],
+                None,
+            ),
+            (
+                "fmi2GetFMUstate",
+                |i| i.save().err().unwrap_or(Status::Ok),
+                all,
+                None,
+            ),
+            (
+                "fmi2SetFMUstate",
+                |i| {
+                    let s = reach2(State::StepMode).0.save().unwrap();
+                    i.restore(&s)
+                },
+                all,
+                Some(StepMode),
+            ),
+            (
+                "fmi2SerializeFMUstate",
+                |i| {
+                    let s = reach2(State::StepMode).0.save().unwrap();
+                    i.serialize(&s).err().unwrap_or(Status::Ok)
+                },
+                all,
+                None,
+            ),
+            (
+                "fmi2DeSerializeFMUstate",
+                |i| {
+                    let mut source = reach2(State::StepMode).0;
+                    let saved = source.save().unwrap();
+                    let bytes = source.serialize(&saved).unwrap();
+                    i.deserialize(&bytes).err().unwrap_or(Status::Ok)
+                },
+                all,
+                None,
+            ),
+            (
+                "fmi2SetDebugLogging",
+                |i| {
+                    i.check("fmi2SetDebugLogging", allowed::SETTABLE)
+                        .err()
+                        .unwrap_or(Status::Ok)
+                },
+                all,
+                None,
+            ),
+        ];
+        let mut failures = vec![];
+        for (function, call, states, next) in rows {
+            for state in FMI2_STATES {
+                let (mut i, messages) = reach2(state);
+                let status = call(&mut i);
+                let allowed = states.contains(&state);
+                let expected = if allowed { Status::Ok } else { Status::Error };
+                let after = if allowed {
+                    next.unwrap_or(state)
+                } else {
+                    Error
+                };
+                if status != expected || i.state() != after {
+                    failures.push(format!(
+                        "{function} in {state:?}: {status:?}, now {:?} (expected {expected:?}, {after:?})",
+                        i.state()
+                    ));
+                }
+                if !allowed {
+                    let message = last(&messages);
+                    let named =
+                        message.contains(function) && message.contains(state.name(Version::Fmi2));
+                    if !named {
+                        failures.push(format!("{function} in {state:?}: message {message:?}"));
+                    }
+                }
+            }
+        }
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+    }
+
+    #[test]
+    fn fmi2_messages_use_fmi2_names() {
+        let (mut i, messages) = instance2();
+        assert_eq!(i.get_float64(&[plant::ANGLE], &mut [0.0]), Status::Error);
+        assert!(
+            last(&messages)
+                .contains("fmi2GetReal: illegal call sequence: not allowed in state instantiated"),
+            "{}",
+            last(&messages)
+        );
+        let (mut i, messages) = instance2();
+        assert_eq!(i.set_float64(&[plant::GRAVITY], &[f64::NAN]), Status::Error);
+        assert!(last(&messages).contains("fmi2SetReal: gravity = NaN is not finite"));
+        assert_eq!(i.state(), State::Error);
+        let (mut i, messages) = instance2();
+        assert_eq!(i.set_int64(&[plant::FORMULATION_VR], &[0]), Status::Error);
+        assert!(last(&messages).contains("fmi2SetInteger: formulation = 0 is not an item"));
+        let (mut i, messages) = reach2(State::StepMode);
+        assert_eq!(
+            i.get_float64(&[plant::FORMULATION_VR], &mut [0.0]),
+            Status::Error
+        );
+        assert!(
+            last(&messages).contains("is of type Enumeration (accessed as Integer)"),
+            "{}",
+            last(&messages)
+        );
+        let (mut i, messages) = instance2();
+        assert_eq!(i.setup_experiment(None, 1.0, Some(0.5)), Status::Error);
+        assert!(last(&messages).contains("fmi2SetupExperiment: stopTime = 0.5"));
+    }
+
+    #[test]
+    fn fmi2_inputs_wait_for_initialization_mode_and_parameters_are_not_initial_unknowns() {
+        let (mut i, messages) = instance2();
+        assert_eq!(i.set_float64(&[plant::U1], &[0.5]), Status::Error);
+        assert!(
+            last(&messages).contains("u1 cannot be set in state instantiated: it is an input, settable from fmi2EnterInitializationMode on"),
+            "{}",
+            last(&messages)
+        );
+        let (mut i, messages) = reach2(State::InitializationMode);
+        assert_eq!(i.set_float64(&[plant::U1], &[0.5]), Status::Ok);
+        let mut value = [0.0; 2];
+        assert_eq!(
+            i.get_float64(&[plant::ANGLE, plant::HOLDING_U1], &mut value),
+            Status::Ok
+        );
+        assert_eq!(
+            i.get_float64(&[plant::ANGLE, plant::FOREARM_MASS], &mut value),
+            Status::Error
+        );
+        assert!(
+            last(&messages).contains("forearm.mass cannot be read in state initializationMode"),
+            "{}",
+            last(&messages)
+        );
+    }
+
+    #[test]
+    fn fmi2_start_time_comes_from_setup_experiment() {
+        let (mut i, _) = instance2();
+        assert_eq!(i.setup_experiment(Some(1e-6), 2.5, Some(3.0)), Status::Ok);
+        assert_eq!(i.enter_set_up_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        let mut t = [f64::NAN];
+        assert_eq!(i.get_float64(&[plant::TIME], &mut t), Status::Ok);
+        assert_eq!(t, [2.5]);
+        assert_eq!(
+            i.do_step(0.0, 0.1).0,
+            Status::Error,
+            "the first step starts at startTime"
+        );
+        let (mut i, _) = instance2();
+        i.setup_experiment(None, 2.5, Some(3.0));
+        i.enter_set_up_initialization_mode();
+        i.exit_initialization_mode();
+        assert_eq!(i.do_step(2.5, 0.5), (Status::Ok, 3.0));
+        assert_eq!(i.do_step(3.0, 0.1).0, Status::Error, "past stopTime");
+    }
+
+    /// stepFailed (4.2.4): values readable, fmi2DoStep not allowed; fmi2SetFMUstate of a
+    /// state saved before the step returns to stepComplete, and the retry with a sane
+    /// input succeeds.
+    #[test]
+    fn fmi2_a_discarded_step_leaves_step_failed_and_a_saved_state_recovers() {
+        let (mut i, messages) = reach2(State::StepMode);
+        let before = i.save().unwrap();
+        assert_eq!(
+            i.set_float64(&[plant::EXTERNAL_MOMENT], &[1e300]),
+            Status::Ok
+        );
+        assert_eq!(i.do_step(1e-3, 1e-3), (Status::Discard, 1e-3));
+        assert_eq!(i.state(), State::StepFailed);
+        assert!(last(&messages).contains("fmi2DoStep: the step from 0.001 s"));
+        assert_eq!(i.time(), 1e-3, "fmi2LastSuccessfulTime");
+        let mut angle = [f64::NAN];
+        assert_eq!(i.get_float64(&[plant::ANGLE], &mut angle), Status::Ok);
+        assert!(angle[0].is_finite());
+        assert_eq!(i.restore(&before), Status::Ok);
+        assert_eq!(i.state(), State::StepMode);
+        assert_eq!(i.do_step(1e-3, 1e-3), (Status::Ok, 2e-3));
+    }
+
+    /// The error state (4.2.4): readable for diagnosis, fmi2Terminate and fmi2DoStep
+    /// refused, fmi2Reset and fmi2SetFMUstate the ways out.
+    #[test]
+    fn fmi2_after_an_error_only_reset_and_saved_states_lead_on() {
+        let (mut i, _) = reach2(State::StepMode);
+        let before = i.save().unwrap();
+        assert_eq!(i.set_float64(&[plant::U1], &[f64::INFINITY]), Status::Error);
+        assert_eq!(i.state(), State::Error);
+        assert_eq!(i.get_float64(&[plant::ANGLE], &mut [0.0]), Status::Ok);
+        assert_eq!(i.terminate(), Status::Error);
+        assert_eq!(i.restore(&before), Status::Ok);
+        assert_eq!(i.state(), State::StepMode);
+        assert_eq!(i.do_step(1e-3, 1e-3).0, Status::Ok);
+        assert_eq!(i.enter_set_up_initialization_mode(), Status::Error);
+        assert_eq!(i.reset(), Status::Ok);
+        assert_eq!(i.state(), State::Instantiated);
+    }
+
+    /// One core, one state format: a state serialized through either interface restores
+    /// through the other and continues bit for bit; FMI 2's own states become the FMI 3
+    /// states they correspond to.
+    #[test]
+    fn serialized_states_cross_between_fmi_versions() {
+        let run = |i: &mut dyn FnMut(f64) -> [f64; 2]| {
+            (0..30)
+                .map(|k| i(1e-3 * (k + 5) as f64))
+                .collect::<Vec<_>>()
+        };
+        let (mut fmi2, _) = reach2(State::StepMode);
+        fmi2.set_float64(&[plant::U1], &[0.4]);
+        for k in 1..5 {
+            fmi2.do_step(1e-3 * k as f64, 1e-3);
+        }
+        let saved = fmi2.save().unwrap();
+        let bytes = fmi2.serialize(&saved).unwrap();
+        let mut step2 = |t: f64| {
+            fmi2.do_step(t, 1e-3);
+            let mut v = [0.0; 2];
+            fmi2.get_float64(&[plant::ANGLE, plant::TENDON_FORCE], &mut v);
+            v
+        };
+        let expected = run(&mut step2);
+        let (mut fmi3, _) = stepping();
+        let saved = fmi3.deserialize(&bytes).unwrap();
+        assert_eq!(fmi3.restore(&saved), Status::Ok);
+        let mut step3 = |t: f64| {
+            fmi3.do_step(t, 1e-3);
+            let mut v = [0.0; 2];
+            fmi3.get_float64(&[plant::ANGLE, plant::TENDON_FORCE], &mut v);
+            v
+        };
+        assert_eq!(run(&mut step3), expected);
+
+        for (state, as_fmi3) in [
+            (State::StepFailed, State::StepMode),
+            (State::Error, State::Terminated),
+        ] {
+            let (mut source, _) = reach2(state);
+            let saved = source.save().unwrap();
+            let bytes = source.serialize(&saved).unwrap();
+            let (mut fmi3, _) = stepping();
+            let saved = fmi3.deserialize(&bytes).unwrap();
+            assert_eq!(fmi3.restore(&saved), Status::Ok);
+            assert_eq!(fmi3.state(), as_fmi3, "{state:?}");
+            let (mut fmi2, _) = instance2();
+            let saved = fmi2.deserialize(&bytes).unwrap();
+            assert_eq!(fmi2.restore(&saved), Status::Ok);
+            assert_eq!(fmi2.state(), state);
+        }
+    }
 }
