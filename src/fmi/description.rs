@@ -219,24 +219,9 @@ impl Description {
         self.variables.iter().find(|v| v.name == name)
     }
 
-    /// The modelDescription.xml text.
-    pub fn to_xml(&self) -> String {
-        let mut x = String::new();
+    /// `<UnitDefinitions>`, the same in both versions.
+    fn unit_definitions(&self, x: &mut String) {
         let e = xml_escape;
-        let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-        let _ = writeln!(
-            x,
-            r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" description="{}" version="{}" instantiationToken="{}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">"#,
-            e(self.model_name),
-            e(self.description),
-            e(self.version),
-            e(self.instantiation_token),
-        );
-        let _ = writeln!(
-            x,
-            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
-            e(self.model_identifier)
-        );
         let _ = writeln!(x, "  <UnitDefinitions>");
         for unit in self.units() {
             let mut base = String::new();
@@ -259,6 +244,152 @@ impl Description {
             }
         }
         let _ = writeln!(x, "  </UnitDefinitions>");
+    }
+
+    /// `<LogCategories>` (their descriptions name the statuses with `prefix`) and
+    /// `<DefaultExperiment>`, the same in both versions.
+    fn log_categories_and_default_experiment(&self, x: &mut String, prefix: &str) {
+        let _ = writeln!(x, "  <LogCategories>");
+        for (name, description) in LOG_CATEGORIES {
+            let _ = writeln!(
+                x,
+                r#"    <Category name="{name}" description="{}"/>"#,
+                xml_escape(&description.replace("fmi3", prefix))
+            );
+        }
+        let _ = writeln!(x, "  </LogCategories>");
+        let (start, stop, step) = self.default_experiment;
+        let _ = writeln!(
+            x,
+            r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
+            number(start),
+            number(stop),
+            number(step)
+        );
+    }
+
+    /// The FMI 2.0 modelDescription.xml of the same FMU: the same variables and value
+    /// references as ScalarVariables, the quantities as SimpleTypes, the model structure
+    /// by index, and the co-simulation capabilities of the fmi2 entry points.
+    pub fn to_fmi2_xml(&self) -> String {
+        let mut x = String::new();
+        let e = xml_escape;
+        let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+        let _ = writeln!(
+            x,
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" version="{}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">"#,
+            e(self.model_name),
+            e(self.instantiation_token),
+            e(self.description),
+            e(self.version),
+        );
+        let _ = writeln!(
+            x,
+            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+            e(self.model_identifier)
+        );
+        self.unit_definitions(&mut x);
+        let _ = writeln!(x, "  <TypeDefinitions>");
+        for q in self.quantities() {
+            let _ = writeln!(x, r#"    <SimpleType name="{}">"#, e(q.name));
+            let _ = writeln!(
+                x,
+                r#"      <Real quantity="{}" unit="{}"/>"#,
+                e(q.name),
+                e(q.unit.name)
+            );
+            let _ = writeln!(x, "    </SimpleType>");
+        }
+        for t in self.enumerations {
+            let _ = writeln!(
+                x,
+                r#"    <SimpleType name="{}" description="{}">"#,
+                e(t.name),
+                e(t.description)
+            );
+            let _ = writeln!(x, "      <Enumeration>");
+            for (k, (item, description)) in t.items.iter().enumerate() {
+                let _ = writeln!(
+                    x,
+                    r#"        <Item name="{}" value="{}" description="{}"/>"#,
+                    e(item),
+                    k + 1,
+                    e(description)
+                );
+            }
+            let _ = writeln!(x, "      </Enumeration>");
+            let _ = writeln!(x, "    </SimpleType>");
+        }
+        let _ = writeln!(x, "  </TypeDefinitions>");
+        self.log_categories_and_default_experiment(&mut x, "fmi2");
+        let _ = writeln!(x, "  <ModelVariables>");
+        for v in self.variables {
+            x.push_str(&fmi2_variable_xml(v));
+        }
+        let _ = writeln!(x, "  </ModelVariables>");
+        let _ = writeln!(x, "  <ModelStructure>");
+        let _ = writeln!(x, "    <Outputs>");
+        for (vr, dependencies) in self.outputs {
+            let _ = writeln!(x, "      {}", self.fmi2_unknown(*vr, dependencies));
+        }
+        let _ = writeln!(x, "    </Outputs>");
+        let _ = writeln!(x, "    <InitialUnknowns>");
+        let mut initial_unknowns = self.initial_unknowns.to_vec();
+        initial_unknowns.sort_by_key(|(vr, _)| self.index(*vr));
+        for (vr, dependencies) in initial_unknowns {
+            let _ = writeln!(x, "      {}", self.fmi2_unknown(vr, dependencies));
+        }
+        let _ = writeln!(x, "    </InitialUnknowns>");
+        let _ = writeln!(x, "  </ModelStructure>");
+        let _ = writeln!(x, "</fmiModelDescription>");
+        x
+    }
+
+    /// The FMI 2 ScalarVariable index (1-based position in ModelVariables) of `vr`.
+    fn index(&self, vr: u32) -> usize {
+        self.variables
+            .iter()
+            .position(|v| v.value_reference == vr)
+            .map(|k| k + 1)
+            .unwrap_or_else(|| panic!("value reference {vr} is not in the table"))
+    }
+
+    /// An FMI 2 `<Unknown>`: the variable and its dependencies by index, ascending.
+    fn fmi2_unknown(&self, vr: u32, dependencies: &[u32]) -> String {
+        let index = self.index(vr);
+        if dependencies.is_empty() {
+            return format!(r#"<Unknown index="{index}" dependencies=""/>"#);
+        }
+        let mut indices: Vec<usize> = dependencies.iter().map(|&d| self.index(d)).collect();
+        indices.sort_unstable();
+        let list: Vec<String> = indices.iter().map(usize::to_string).collect();
+        let kinds = vec!["dependent"; indices.len()];
+        format!(
+            r#"<Unknown index="{index}" dependencies="{}" dependenciesKind="{}"/>"#,
+            list.join(" "),
+            kinds.join(" ")
+        )
+    }
+
+    /// The FMI 3.0 modelDescription.xml text.
+    pub fn to_xml(&self) -> String {
+        let mut x = String::new();
+        let e = xml_escape;
+        let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+        let _ = writeln!(
+            x,
+            r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" description="{}" version="{}" instantiationToken="{}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">"#,
+            e(self.model_name),
+            e(self.description),
+            e(self.version),
+            e(self.instantiation_token),
+        );
+        let _ = writeln!(
+            x,
+            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
+            e(self.model_identifier)
+        );
+        self.unit_definitions(&mut x);
         let _ = writeln!(x, "  <TypeDefinitions>");
         for q in self.quantities() {
             let _ = writeln!(
@@ -287,23 +418,7 @@ impl Description {
             let _ = writeln!(x, "    </EnumerationType>");
         }
         let _ = writeln!(x, "  </TypeDefinitions>");
-        let _ = writeln!(x, "  <LogCategories>");
-        for (name, description) in LOG_CATEGORIES {
-            let _ = writeln!(
-                x,
-                r#"    <Category name="{name}" description="{}"/>"#,
-                e(description)
-            );
-        }
-        let _ = writeln!(x, "  </LogCategories>");
-        let (start, stop, step) = self.default_experiment;
-        let _ = writeln!(
-            x,
-            r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
-            number(start),
-            number(stop),
-            number(step)
-        );
+        self.log_categories_and_default_experiment(&mut x, "fmi3");
         let _ = writeln!(x, "  <ModelVariables>");
         for v in self.variables {
             x.push_str(&variable_xml(v));
@@ -337,30 +452,16 @@ fn unknown(element: &str, vr: u32, dependencies: &[u32]) -> String {
 
 fn variable_xml(v: &Variable) -> String {
     let e = xml_escape;
-    let causality = match v.causality {
-        Causality::Independent => "independent",
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    };
-    let variability = match v.variability {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Continuous => "continuous",
-    };
     let mut attributes = format!(
-        r#"name="{}" valueReference="{}" description="{}" causality="{causality}" variability="{variability}""#,
+        r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
         e(v.name),
         v.value_reference,
-        e(v.description)
+        e(v.description),
+        causality_name(v.causality),
+        variability_name(v.variability)
     );
     if let Some(initial) = v.initial {
-        let initial = match initial {
-            Initial::Exact => "exact",
-            Initial::Calculated => "calculated",
-        };
-        let _ = write!(attributes, r#" initial="{initial}""#);
+        let _ = write!(attributes, r#" initial="{}""#, initial_name(initial));
     }
     match v.kind {
         Kind::Float64 {
@@ -387,10 +488,84 @@ fn variable_xml(v: &Variable) -> String {
     }
 }
 
+/// A ScalarVariable of the FMI 2 model description. The FMI 3 causalities, variabilities
+/// and initial values all exist in FMI 2.0 with the same meaning (2.2.7: the independent
+/// variable without start, parameters exact, calculated parameters and outputs calculated,
+/// inputs with a start and no initial); Float64 is Real, an Enumeration keeps its type.
+fn fmi2_variable_xml(v: &Variable) -> String {
+    let e = xml_escape;
+    let mut x = format!(
+        r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
+        e(v.name),
+        v.value_reference,
+        e(v.description),
+        causality_name(v.causality),
+        variability_name(v.variability)
+    );
+    if let Some(initial) = v.initial {
+        let _ = write!(x, r#" initial="{}""#, initial_name(initial));
+    }
+    x.push_str(">\n");
+    match v.kind {
+        Kind::Float64 {
+            quantity,
+            start,
+            min,
+            max,
+        } => {
+            let _ = write!(x, r#"      <Real declaredType="{}""#, e(quantity.name));
+            for (name, value) in [("min", min), ("max", max), ("start", start)] {
+                if let Some(value) = value {
+                    let _ = write!(x, r#" {name}="{}""#, number(value));
+                }
+            }
+            x.push_str("/>\n");
+        }
+        Kind::Enumeration {
+            declared_type,
+            start,
+        } => {
+            let _ = writeln!(
+                x,
+                r#"      <Enumeration declaredType="{}" start="{start}"/>"#,
+                e(declared_type.name)
+            );
+        }
+    }
+    x.push_str("    </ScalarVariable>\n");
+    x
+}
+
+fn causality_name(causality: Causality) -> &'static str {
+    match causality {
+        Causality::Independent => "independent",
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability_name(variability: Variability) -> &'static str {
+    match variability {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_name(initial: Initial) -> &'static str {
+    match initial {
+        Initial::Exact => "exact",
+        Initial::Calculated => "calculated",
+    }
+}
+
 /// Checks every FMU's table must pass: value references strictly increasing (so unique
-/// and binary-searchable) and the checked-in model description equal to the generated one.
+/// and binary-searchable) and the checked-in model descriptions (FMI 3, FMI 2) equal to
+/// the generated ones.
 #[cfg(test)]
-pub fn assert_table_is_published(description: &Description, checked_in: &str) {
+pub fn assert_table_is_published(description: &Description, fmi3: &str, fmi2: &str) {
     for pair in description.variables.windows(2) {
         assert!(
             pair[0].value_reference < pair[1].value_reference,
@@ -398,11 +573,17 @@ pub fn assert_table_is_published(description: &Description, checked_in: &str) {
             pair[1].name
         );
     }
-    assert!(
-        checked_in == description.to_xml(),
-        "modelDescription/{}.xml drifted from the table: run `cargo xtask model-descriptions`",
-        description.model_identifier
-    );
+    for (checked_in, generated, suffix) in [
+        (fmi3, description.to_xml(), ""),
+        (fmi2, description.to_fmi2_xml(), "_fmi2"),
+    ] {
+        assert!(
+            checked_in == generated,
+            "modelDescription/{}{suffix}.xml drifted from the table: run `cargo xtask \
+             model-descriptions`",
+            description.model_identifier
+        );
+    }
 }
 
 #[cfg(test)]

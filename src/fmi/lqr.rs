@@ -548,6 +548,7 @@ mod tests {
         crate::fmi::description::assert_table_is_published(
             &DESCRIPTION,
             include_str!("../../modelDescription/forearm_lqr.xml"),
+            include_str!("../../modelDescription/forearm_lqr_fmi2.xml"),
         );
         assert_eq!(FOREARM_MASS, PLANT_PARAMETERS[0].value_reference);
         assert_eq!(FOREARM_LENGTH, PLANT_PARAMETERS[1].value_reference);

@@ -1187,6 +1187,7 @@ mod tests {
         crate::fmi::description::assert_table_is_published(
             &DESCRIPTION,
             include_str!("../../modelDescription/forearm_plant.xml"),
+            include_str!("../../modelDescription/forearm_plant_fmi2.xml"),
         );
     }
 

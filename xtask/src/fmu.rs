@@ -1,4 +1,5 @@
-//! `cargo xtask fmu`: build the FMUs' libraries in release mode and package them.
+//! `cargo xtask fmu`: build the FMUs' libraries in release mode and package each FMU for
+//! FMI 3.0 and FMI 2.0 around the same binary.
 
 use crate::root;
 use forearm::fmi::description::{Causality, Description, Kind};
@@ -32,30 +33,75 @@ pub fn fmus() -> [Fmu; 2] {
     ]
 }
 
-/// The checked-in model description of `fmu`.
-pub fn model_description_path(fmu: &Fmu) -> PathBuf {
-    root()
-        .join("modelDescription")
-        .join(format!("{}.xml", fmu.description.model_identifier))
+/// The FMI versions every FMU is packaged for, from one library that exports both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi3,
+    Fmi2,
+}
+
+impl Standard {
+    pub const ALL: [Self; 2] = [Self::Fmi3, Self::Fmi2];
+
+    /// What the FMU's file names add to the model identifier.
+    fn suffix(self) -> &'static str {
+        match self {
+            Self::Fmi3 => "",
+            Self::Fmi2 => "_fmi2",
+        }
+    }
+
+    /// The platform directory of the binary under `binaries/`.
+    fn platform(self) -> &'static str {
+        match self {
+            Self::Fmi3 => "x86_64-linux",
+            Self::Fmi2 => "linux64",
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Self::Fmi3 => "FMI 3.0",
+            Self::Fmi2 => "FMI 2.0",
+        }
+    }
+
+    fn model_description(self, description: &Description) -> String {
+        match self {
+            Self::Fmi3 => description.to_xml(),
+            Self::Fmi2 => description.to_fmi2_xml(),
+        }
+    }
+}
+
+/// The checked-in model description of `fmu` for `standard`.
+pub fn model_description_path(fmu: &Fmu, standard: Standard) -> PathBuf {
+    root().join("modelDescription").join(format!(
+        "{}{}.xml",
+        fmu.description.model_identifier,
+        standard.suffix()
+    ))
 }
 
 /// `cargo xtask model-descriptions`: write the model descriptions from the tables.
 pub fn write_model_descriptions() -> Result<(), String> {
     for fmu in fmus() {
-        let path = model_description_path(&fmu);
-        fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
-        fs::write(&path, fmu.description.to_xml())
-            .map_err(|e| format!("{}: {e}", path.display()))?;
-        println!("wrote {}", path.display());
+        for standard in Standard::ALL {
+            let path = model_description_path(&fmu, standard);
+            fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
+            fs::write(&path, standard.model_description(fmu.description))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+        }
     }
     Ok(())
 }
 
 /// The checked-in model description, which must equal the one the table generates.
-fn checked_model_description(fmu: &Fmu) -> Result<String, String> {
-    let path = model_description_path(fmu);
+fn checked_model_description(fmu: &Fmu, standard: Standard) -> Result<String, String> {
+    let path = model_description_path(fmu, standard);
     let checked = fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if checked != fmu.description.to_xml() {
+    if checked != standard.model_description(fmu.description) {
         return Err(format!(
             "{} differs from the variable table: run `cargo xtask model-descriptions` and commit it",
             path.display()
@@ -64,7 +110,9 @@ fn checked_model_description(fmu: &Fmu) -> Result<String, String> {
     Ok(checked)
 }
 
-/// Builds and packages every FMU into target/fmu/; returns their paths.
+/// Builds the FMU libraries and packages every FMU into target/fmu/, for FMI 3
+/// (`forearm_plant.fmu`, …) and FMI 2 (`forearm_plant_fmi2.fmu`, …) with the same binary.
+/// Returns the FMI 3 packages' paths, plant first, which the demo and the figures run.
 pub fn package_all() -> Result<Vec<PathBuf>, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
@@ -82,22 +130,30 @@ pub fn package_all() -> Result<Vec<PathBuf>, String> {
     }
     let out_dir = root().join("target/fmu");
     fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    fmus().iter().map(|fmu| package(fmu, &out_dir)).collect()
+    let mut fmi3 = vec![];
+    for fmu in fmus() {
+        fmi3.push(package(&fmu, Standard::Fmi3, &out_dir)?);
+        package(&fmu, Standard::Fmi2, &out_dir)?;
+    }
+    Ok(fmi3)
 }
 
-fn package(fmu: &Fmu, out_dir: &Path) -> Result<PathBuf, String> {
+fn package(fmu: &Fmu, standard: Standard, out_dir: &Path) -> Result<PathBuf, String> {
     let identifier = fmu.description.model_identifier;
-    let xml = checked_model_description(fmu)?;
+    let xml = checked_model_description(fmu, standard)?;
     let library = root().join(format!("target/release/lib{identifier}.so"));
     let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-    let path = out_dir.join(format!("{identifier}.fmu"));
+    let path = out_dir.join(format!("{identifier}{}.fmu", standard.suffix()));
     let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let page = documentation(fmu);
+    let page = documentation(fmu, standard);
     let entries: [(String, &[u8]); 3] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
-        (format!("binaries/x86_64-linux/{identifier}.so"), &binary),
+        (
+            format!("binaries/{}/{identifier}.so", standard.platform()),
+            &binary,
+        ),
         ("documentation/index.html".into(), page.as_bytes()),
     ];
     for (name, data) in entries {
@@ -117,8 +173,21 @@ fn escape(text: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// The documentation page: the FMU's own sections, then every variable.
-fn documentation(fmu: &Fmu) -> String {
+/// What the FMI 2.0 page adds: where its state machine differs from FMI 3.0's.
+const FMI2_NOTES: &str = "\n<h2>FMI 2.0</h2>\n<ul>\n<li>The same binary, variables, value \
+    references and behaviour as the FMI 3.0 FMU; Float64 variables are Real, Enumerations are \
+    read and set with fmi2GetInteger and fmi2SetInteger.</li>\n<li>fmi2SetupExperiment gives \
+    startTime and stopTime; inputs can be set from fmi2EnterInitializationMode on, and in \
+    Initialization Mode only outputs and calculated parameters can be read.</li>\n<li>After \
+    fmi2Discard the FMU is in stepFailed: fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the \
+    time it stayed at, and fmi2SetFMUstate of a state saved before the step retries it. After \
+    fmi2Error only reading, fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance are \
+    allowed.</li>\n<li>Not provided: Model Exchange, directional derivatives, input \
+    interpolation, output derivatives, asynchronous steps.</li>\n</ul>\n";
+
+/// The documentation page of `fmu` for `standard`: the FMU's own sections (naming that
+/// standard's functions), then every variable.
+fn documentation(fmu: &Fmu, standard: Standard) -> String {
     let d = fmu.description;
     let mut html = String::new();
     let _ = write!(
@@ -126,14 +195,22 @@ fn documentation(fmu: &Fmu) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\
          <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #999;padding:2px 6px;text-align:left}}code{{white-space:nowrap}}</style>\
-         </head><body>\n<h1>{name} <small>({id}.fmu, FMI 3.0 co-simulation, version {version})</small></h1>\n\
+         </head><body>\n<h1>{name} <small>({id}{suffix}.fmu, {standard} co-simulation, version {version})</small></h1>\n\
          <p>{description}</p>\n",
         name = escape(d.model_name),
         id = d.model_identifier,
+        suffix = standard.suffix(),
+        standard = standard.name(),
         version = d.version,
         description = escape(d.description),
     );
-    html.push_str(fmu.documentation);
+    match standard {
+        Standard::Fmi3 => html.push_str(fmu.documentation),
+        Standard::Fmi2 => {
+            html.push_str(&fmu.documentation.replace("fmi3", "fmi2"));
+            html.push_str(FMI2_NOTES);
+        }
+    }
     html.push_str(
         "\n<h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality</th>\
          <th>unit</th><th>start</th><th>range</th><th>description</th></tr>\n",

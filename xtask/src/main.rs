@@ -95,9 +95,10 @@ enum Task {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Build the FMUs in release mode and package them under target/fmu/.
+    /// Build the FMUs in release mode and package them under target/fmu/, for FMI 3 and
+    /// FMI 2.
     Fmu,
-    /// Write modelDescription/*.xml from the FMUs' variable tables.
+    /// Write modelDescription/*.xml (FMI 3 and FMI 2) from the FMUs' variable tables.
     ModelDescriptions,
     /// Run every test suite: formatting, lints, Rust tests, Python tests.
     Test,
