@@ -5,8 +5,11 @@ session). ``rust_run`` runs ``cargo xtask simulate`` from the repository root
 (the parent of ``tests/``) and caches each (scenario, formulation) CSV for the
 session. ``plant_fmu`` runs ``cargo xtask fmu`` once per session and returns the
 path of ``target/fmu/forearm_plant.fmu``; ``lqr_fmu`` the controller's
-``target/fmu/forearm_lqr.fmu`` of the same run; ``raw_fmus`` both, extracted once with
-their libraries bound through ctypes (``fmi3_raw.Fmu``). ``rust_closed_loop`` runs ``cargo
+``target/fmu/forearm_lqr.fmu`` of the same run; ``plant_fmu2`` and ``lqr_fmu2`` their FMI 2.0
+packages ``forearm_plant_fmi2.fmu`` and ``forearm_lqr_fmi2.fmu``; ``raw_fmus`` both FMI 3
+FMUs, extracted once with their libraries bound through ctypes (``fmi3_raw.Fmu``),
+``raw_fmus2`` the FMI 2 ones (``fmi2_raw.Fmu``) and ``raw_by_version`` both sets by
+fmiVersion ("3.0", "2.0"). ``rust_closed_loop`` runs ``cargo
 xtask closed-loop`` and ``rust_linearization`` ``cargo xtask linearization`` (each
 cached for the session). Tests that need the Rust build are
 marked ``rust``; deselect them with ``-m "not rust"`` (or ``-k "not rust"``).
@@ -22,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import fmi2_raw
 import fmi3_raw
 import reference_model
 
@@ -116,6 +120,26 @@ def lqr_fmu(plant_fmu) -> Path:
     return path
 
 
+def _packaged(plant_fmu: Path, file_name: str) -> Path:
+    """Another package of the ``cargo xtask fmu`` run that wrote ``plant_fmu``."""
+    path = plant_fmu.parent / file_name
+    if not path.is_file():
+        pytest.fail(f"`cargo xtask fmu` succeeded but wrote no {path}")
+    return path
+
+
+@pytest.fixture(scope="session")
+def plant_fmu2(plant_fmu) -> Path:
+    """Path of the plant's FMI 2.0 package, written by the same run as ``plant_fmu``."""
+    return _packaged(plant_fmu, "forearm_plant_fmi2.fmu")
+
+
+@pytest.fixture(scope="session")
+def lqr_fmu2(plant_fmu) -> Path:
+    """Path of the controller's FMI 2.0 package, written by the same run as ``plant_fmu``."""
+    return _packaged(plant_fmu, "forearm_lqr_fmi2.fmu")
+
+
 @pytest.fixture(scope="session")
 def raw_fmus(plant_fmu, lqr_fmu, tmp_path_factory) -> dict[str, fmi3_raw.Fmu]:
     """{"plant": ..., "lqr": ...}: both FMUs extracted once, every fmi3 function bound."""
@@ -123,6 +147,21 @@ def raw_fmus(plant_fmu, lqr_fmu, tmp_path_factory) -> dict[str, fmi3_raw.Fmu]:
         name: fmi3_raw.Fmu(path, str(tmp_path_factory.mktemp(f"raw_{name}")))
         for name, path in (("plant", plant_fmu), ("lqr", lqr_fmu))
     }
+
+
+@pytest.fixture(scope="session")
+def raw_fmus2(plant_fmu2, lqr_fmu2, tmp_path_factory) -> dict[str, fmi2_raw.Fmu]:
+    """{"plant": ..., "lqr": ...}: both FMI 2 FMUs extracted once, every fmi2 function bound."""
+    return {
+        name: fmi2_raw.Fmu(path, str(tmp_path_factory.mktemp(f"raw2_{name}")))
+        for name, path in (("plant", plant_fmu2), ("lqr", lqr_fmu2))
+    }
+
+
+@pytest.fixture(scope="session")
+def raw_by_version(raw_fmus, raw_fmus2) -> dict[str, dict]:
+    """{"3.0": raw_fmus, "2.0": raw_fmus2}."""
+    return {"3.0": raw_fmus, "2.0": raw_fmus2}
 
 
 @pytest.fixture(scope="session")

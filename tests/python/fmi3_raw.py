@@ -152,6 +152,8 @@ def array(ctype, values):
 class Fmu:
     """An extracted FMU: its model description, capability flags and bound library."""
 
+    version = "3.0"
+
     def __init__(self, fmu_path: Path, unzip_dir: str):
         self.description = read_model_description(str(fmu_path))
         self.dir = extract(str(fmu_path), unzipdir=unzip_dir)
@@ -195,6 +197,11 @@ class Fmu:
             (v for v in self.variables.values() if v.type == "Enumeration"),
             key=lambda v: v.valueReference,
         )
+
+    def name(self, function: str) -> str:
+        """The name of a function that the version-neutral tests call by its FMI 3 name
+        (``fmi2_raw.Fmu.name`` gives the FMI 2 one)."""
+        return "fmi3EnterInitializationMode" if function == "Experiment" else f"fmi3{function}"
 
     def new(self, name: str = "raw", logging_on: bool = False) -> "RawInstance":
         return RawInstance(self, name, logging_on)
@@ -291,11 +298,14 @@ class RawInstance:
             0.0 if stop is None else stop,
         )
 
+    def exit_initialization_mode(self) -> int:
+        return self.call("fmi3ExitInitializationMode")
+
     def initialize(self, values: dict | None = None, start: float = 0.0) -> None:
         """Sets ``values``, enters and exits initialization mode; asserts each succeeded."""
         assert self.set(values or {}) <= WARNING, self.messages[-3:]
         assert self.enter_initialization_mode(start) == OK, self.messages[-3:]
-        assert self.call("fmi3ExitInitializationMode") == OK, self.messages[-3:]
+        assert self.exit_initialization_mode() == OK, self.messages[-3:]
 
     def do_step(self, t: float, h: float) -> tuple[int, float]:
         """fmi3DoStep; returns the status and lastSuccessfulTime."""
@@ -307,6 +317,9 @@ class RawInstance:
     def get_state(self) -> tuple[int, c_void_p]:
         state = c_void_p()
         return self.call("fmi3GetFMUState", byref(state)), state
+
+    def set_state(self, state: c_void_p) -> int:
+        return self.call("fmi3SetFMUState", state)
 
     def free_state(self, state: c_void_p) -> int:
         return self.call("fmi3FreeFMUState", byref(state))

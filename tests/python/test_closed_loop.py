@@ -18,7 +18,9 @@ controller's x_op. The suite checks:
    limit is modelled;
 5. K, x_op and u_op of the controller FMU equal an independent design: Jacobians by central
    differences of ``reference_model.py``, Riccati equation by scipy;
-6. designs that cannot exist fail ``fmi3ExitInitializationMode`` with a message that says why.
+6. designs that cannot exist fail ``fmi3ExitInitializationMode`` with a message that says why;
+7. the loop of the two FMI 2.0 packages (``forearm_plant_fmi2.fmu``, ``forearm_lqr_fmi2.fmu``),
+   with a master that keeps FMI 2.0's calling rules, equals the FMI 3 loop bit for bit.
 
 State order everywhere: [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (force–velocity formulation).
 Names and value references come from the FMUs' model descriptions
@@ -124,31 +126,41 @@ class LoopRun:
 
 
 class Fmus:
-    """The two FMUs extracted once; makes instances and runs the master."""
+    """The two FMUs of each fmiVersion extracted once; makes instances and runs the master."""
 
-    def __init__(self, plant_fmu, lqr_fmu, tmp_path_factory):
-        self.plant_description = read_model_description(str(plant_fmu), validate=True)
-        self.lqr_description = read_model_description(str(lqr_fmu), validate=True)
-        self.plant_dir = extract(str(plant_fmu), unzipdir=str(tmp_path_factory.mktemp("plant")))
-        self.lqr_dir = extract(str(lqr_fmu), unzipdir=str(tmp_path_factory.mktemp("lqr")))
+    def __init__(self, packages: dict, tmp_path_factory):
+        """``packages``: fmiVersion -> (plant .fmu, controller .fmu)."""
+        self.descriptions, self.dirs = {}, {}
+        for version, paths in packages.items():
+            self.descriptions[version] = [read_model_description(str(p), validate=True) for p in paths]
+            self.dirs[version] = [
+                extract(str(p), unzipdir=str(tmp_path_factory.mktemp(f"{kind}_{version}")))
+                for p, kind in zip(paths, ("plant", "lqr"))
+            ]
         self.cache: dict = {}
 
-    def plant(self, name: str = "plant") -> Instance:
-        return Instance(self.plant_description, self.plant_dir, name)
+    def plant(self, name: str = "plant", version: str = "3.0") -> Instance:
+        return Instance(self.descriptions[version][0], self.dirs[version][0], name)
 
-    def controller(self, name: str = "lqr") -> Instance:
-        return Instance(self.lqr_description, self.lqr_dir, name)
+    def controller(self, name: str = "lqr", version: str = "3.0") -> Instance:
+        return Instance(self.descriptions[version][1], self.dirs[version][1], name)
 
-    def loop(self, strategy: str, h: float = STEP, scale: float = 1.0) -> LoopRun:
+    def loop(self, strategy: str, h: float = STEP, scale: float = 1.0, version: str = "3.0") -> LoopRun:
         """The master of interface.md from xn + scale·z0 over DURATION (cached)."""
-        key = (strategy, h, scale)
+        key = (strategy, h, scale, version)
         if key not in self.cache:
-            self.cache[key] = self._loop(strategy, h, scale)
+            self.cache[key] = self._loop(strategy, h, scale, version)
         return self.cache[key]
 
-    def _loop(self, strategy: str, h: float, scale: float) -> LoopRun:
-        controller = self.controller()
-        plant = self.plant()
+    def _loop(self, strategy: str, h: float, scale: float, version: str) -> LoopRun:
+        """FMI 3: at t_k the plant's y are set on the controller and its u read at once.
+        FMI 2.0 forbids an fmi2GetXXX after an fmi2SetXXX without an fmi2DoStep between
+        (4.2.4, slaveInitialized), so there the controller is stepped over [t_k, t_k + h)
+        before its u are read: a stateless controller with direct feedthrough outputs the
+        law at the inputs it holds, the same u. The FMI 2 run has no u at the last point (a
+        step past the stop time would be needed to read it)."""
+        controller = self.controller(version=version)
+        plant = self.plant(version=version)
         try:
             controller.initialize({"strategy": STRATEGIES[strategy]})
             design = read_design(controller)
@@ -159,18 +171,24 @@ class Fmus:
             x_vrs = plant.vrs(STATE_OUTPUTS)
             n = round(DURATION / h)
             xs, us = [], []
+            fmi2 = version == "2.0"
             for k in range(n + 1):
                 t = k * h
-                controller.fmu.setFloat64(in_vrs, plant.fmu.getFloat64(y_vrs))
-                u = controller.fmu.getFloat64(out_vrs)
-                xs.append(plant.fmu.getFloat64(x_vrs))
-                us.append(u)
-                if k == n:
-                    break
-                plant.fmu.setFloat64(u_vrs, u)
                 step = (k + 1) * h - t
+                controller.set_floats(in_vrs, plant.get_floats(y_vrs))
+                xs.append(plant.get_floats(x_vrs))
+                if k == n:
+                    if not fmi2:
+                        us.append(controller.get_floats(out_vrs))
+                    break
+                if fmi2:
+                    controller.fmu.doStep(t, step)
+                u = controller.get_floats(out_vrs)
+                us.append(u)
+                plant.set_floats(u_vrs, u)
                 plant.fmu.doStep(t, step)
-                controller.fmu.doStep(t, step)
+                if not fmi2:
+                    controller.fmu.doStep(t, step)
             for instance in (plant, controller):
                 instance.fmu.terminate()
         finally:
@@ -180,8 +198,8 @@ class Fmus:
 
 
 @pytest.fixture(scope="module")
-def fmus(plant_fmu, lqr_fmu, tmp_path_factory) -> Fmus:
-    return Fmus(plant_fmu, lqr_fmu, tmp_path_factory)
+def fmus(plant_fmu, lqr_fmu, plant_fmu2, lqr_fmu2, tmp_path_factory) -> Fmus:
+    return Fmus({"3.0": (plant_fmu, lqr_fmu), "2.0": (plant_fmu2, lqr_fmu2)}, tmp_path_factory)
 
 
 @pytest.fixture
@@ -651,3 +669,22 @@ def test_the_rust_master_equals_fmpys_bit_for_bit(plant_fmu, lqr_fmu, tmp_path, 
     fmpy_rows = np.column_stack([np.asarray(v) for v in fmpy_loop.values()])
     assert rust.shape == fmpy_rows.shape
     np.testing.assert_array_equal(rust, fmpy_rows)
+
+
+# --- 7. FMI 2.0 -----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("strategy", tuple(STRATEGIES))
+def test_the_fmi2_loop_is_the_fmi3_loop_bit_for_bit(fmus, strategy):
+    """One core behind both interfaces: the FMI 2 packages, driven by a master that keeps
+    FMI 2.0's calling rules (see ``Fmus._loop``), give the FMI 3 loop's design, states and
+    excitations bit for bit, NaN and signed zeros included."""
+    fmi3 = fmus.loop(strategy)
+    fmi2 = fmus.loop(strategy, version="2.0")
+    for name in ("gain", "x_op", "u_op"):
+        a, b = getattr(fmi2.design, name), getattr(fmi3.design, name)
+        assert a.tobytes() == b.tobytes(), f"{strategy}: {name} differs"
+    assert fmi2.x.shape == fmi3.x.shape
+    assert fmi2.x.tobytes() == fmi3.x.tobytes(), f"{strategy}: the states differ"
+    assert fmi2.u.tobytes() == fmi3.u[:-1].tobytes(), f"{strategy}: the excitations differ"
+    assert len(np.unique(fmi2.u[:, 0])) > 100, "the excitation varies over the run"

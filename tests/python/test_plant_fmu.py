@@ -7,8 +7,12 @@ several instances in one process, and the rejection of bad values and calls with
 that name them. Every expected value comes from the reference, the standard or the model
 description, never from the FMU itself.
 
+The tests parametrized over ``version`` run on the FMI 2.0 package
+(``forearm_plant_fmi2.fmu``, the same binary) too: the same scenarios, states and checks,
+through fmpy's FMU2Slave. The FMI 2 specifics are in ``test_fmi2_fmus.py``.
+
 Variable names, value references and types are read from the FMU's modelDescription.xml
-(the checked-in ``modelDescription/forearm_plant.xml``).
+(the checked-in ``modelDescription/forearm_plant.xml``, ``forearm_plant_fmi2.xml``).
 """
 
 from __future__ import annotations
@@ -18,14 +22,14 @@ import subprocess
 import sys
 import zipfile
 import zlib
-from ctypes import c_uint32
 from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi3 import FMU3Model, FMU3ScheduledExecution, fmi3Float64
+from fmpy.fmi2 import fmi2LastSuccessfulTime
+from fmpy.fmi3 import FMU3Model, FMU3ScheduledExecution
 from fmpy.validation import validate_fmu
 
 import fmu_instance
@@ -33,8 +37,11 @@ import reference_model as rm
 
 pytestmark = pytest.mark.rust
 
-#: fmi3Status values.
+#: fmi3Status and fmi2Status values (the same numbers).
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
+
+#: The fmiVersions the plant is packaged for.
+VERSIONS = ("3.0", "2.0")
 
 #: Communication step of the tests, the DefaultExperiment's stepSize.
 STEP = 1e-3
@@ -85,14 +92,33 @@ FMI3_FUNCTIONS = (
 
 
 @pytest.fixture(scope="module")
-def plant_description(plant_fmu):
-    return read_model_description(str(plant_fmu), validate=True)
+def plant_fmus(plant_fmu, plant_fmu2):
+    """The plant's package of each fmiVersion."""
+    return {"3.0": plant_fmu, "2.0": plant_fmu2}
 
 
 @pytest.fixture(scope="module")
-def plant_dir(plant_fmu, tmp_path_factory):
-    """The FMU extracted once; every FMU3Slave of a test loads its library from here."""
-    return extract(str(plant_fmu), unzipdir=str(tmp_path_factory.mktemp("forearm_plant")))
+def plant_descriptions(plant_fmus):
+    return {v: read_model_description(str(path), validate=True) for v, path in plant_fmus.items()}
+
+
+@pytest.fixture(scope="module")
+def plant_dirs(plant_fmus, tmp_path_factory):
+    """Each FMU extracted once; every slave of a test loads its library from here."""
+    return {
+        v: extract(str(path), unzipdir=str(tmp_path_factory.mktemp(f"forearm_plant_{v}")))
+        for v, path in plant_fmus.items()
+    }
+
+
+@pytest.fixture(scope="module")
+def plant_description(plant_descriptions):
+    return plant_descriptions["3.0"]
+
+
+@pytest.fixture(scope="module")
+def plant_dir(plant_dirs):
+    return plant_dirs["3.0"]
 
 
 class Plant(fmu_instance.Instance):
@@ -119,20 +145,21 @@ class Plant(fmu_instance.Instance):
         while self.k < k_end:
             t = self.k * STEP
             if excitation is not None:
-                self.fmu.setFloat64([self.vr("u1")], [excitation(t)])
+                self.set_floats([self.vr("u1")], [excitation(t)])
             self.fmu.doStep(t, (self.k + 1) * STEP - t)
             self.k += 1
-            rows.append(self.fmu.getFloat64(vrs))
+            rows.append(self.get_floats(vrs))
         return np.array(rows)
 
 
 @pytest.fixture
-def new_plant(plant_description, plant_dir):
-    """new_plant(name) -> a fresh instantiated Plant, freed at the end of the test."""
+def new_plant(plant_descriptions, plant_dirs):
+    """new_plant(name, version) -> a fresh instantiated Plant of that fmiVersion (default
+    "3.0"), freed at the end of the test."""
     plants = []
 
-    def make(name="plant"):
-        plant = Plant(plant_description, plant_dir, name=name)
+    def make(name="plant", version="3.0"):
+        plant = Plant(plant_descriptions[version], plant_dirs[version], name=name)
         plants.append(plant)
         return plant
 
@@ -277,12 +304,13 @@ ACCURACY_CASES = (
 )
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("case", ACCURACY_CASES, ids=[c[0] for c in ACCURACY_CASES])
 @pytest.mark.parametrize("scenario", tuple(rm.SCENARIOS))
-def test_simulate_fmu_matches_reference(plant_fmu, reference, scenario, case):
+def test_simulate_fmu_matches_reference(plant_fmus, reference, scenario, case, version):
     label, tolerances, angle_bound, force_bounds = case
     result = simulate_fmu(
-        str(plant_fmu),
+        str(plant_fmus[version]),
         start_time=0.0,
         stop_time=rm.SCENARIO_DURATION,
         start_values={**scenario_start_values(scenario), **tolerances},
@@ -310,7 +338,7 @@ def test_simulate_fmu_matches_reference(plant_fmu, reference, scenario, case):
         name: f"max |Δ{name}| = {d.max():.3e} {unit} at t = {t[d.argmax()]:.3f} s"
         for name, (d, unit, _) in differences.items()
     }
-    print(f"\n{scenario} {label}: " + ", ".join(report.values()))
+    print(f"\n{scenario} {label} FMI {version}: " + ", ".join(report.values()))
     for name, (d, _, bound) in differences.items():
         assert float(d.max()) < bound, f"{report[name]} (bound {bound:.1e})"
 
@@ -321,7 +349,8 @@ HALF = 500  # t = 0.5 s
 END = 1000  # t = 1.0 s
 
 
-def test_fmu_state_restores_bit_for_bit(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_fmu_state_restores_bit_for_bit(new_plant, version):
     """Saved, serialized and deserialized states continue exactly as the uninterrupted run.
 
     The uninterrupted run is a separate instance that never saves a state, so that saving
@@ -331,12 +360,12 @@ def test_fmu_state_restores_bit_for_bit(new_plant):
     u1 = scenario_excitation("active")
     values = scenario_start_values("active")
 
-    straight = new_plant("straight")
+    straight = new_plant("straight", version)
     straight.initialize(values)
     straight.advance(HALF, u1)
     expected = straight.advance(END, u1)
 
-    plant = new_plant("saved")
+    plant = new_plant("saved", version)
     plant.initialize(values)
     plant.advance(HALF, u1)
     state = plant.fmu.getFMUState()
@@ -354,7 +383,7 @@ def test_fmu_state_restores_bit_for_bit(new_plant):
     plant.fmu.freeFMUState(restored)
     plant.fmu.freeFMUState(state)
 
-    fresh = new_plant("fresh")
+    fresh = new_plant("fresh", version)
     fresh.initialize()
     foreign = fresh.fmu.deserializeFMUState(blob)
     fresh.fmu.setFMUState(foreign)
@@ -369,8 +398,13 @@ def _with_crc(body: bytes) -> bytes:
     return body + zlib.crc32(body).to_bytes(4, "little")
 
 
-def test_corrupted_serialized_states_are_rejected(plant_description, new_plant):
-    plant = new_plant()
+#: The function that reads serialized FMU states, by fmiVersion.
+DESERIALIZE = {"3.0": "fmi3DeserializeFMUState", "2.0": "fmi2DeSerializeFMUstate"}
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_corrupted_serialized_states_are_rejected(plant_description, new_plant, version):
+    plant = new_plant(version=version)
     plant.initialize(scenario_start_values("active"))
     plant.advance(10, scenario_excitation("active"))
     state = plant.fmu.getFMUState()
@@ -404,7 +438,7 @@ def test_corrupted_serialized_states_are_rejected(plant_description, new_plant):
             plant.fmu.deserializeFMUState(bad)
         assert raised.value.status == ERROR, what
         new = [text for status, _, text in plant.messages[before:] if status == ERROR]
-        expected = f"fmi3DeserializeFMUState: rejected {len(bad)} bytes"
+        expected = f"{DESERIALIZE[version]}: rejected {len(bad)} bytes"
         assert any(expected in text for text in new), (what, new)
     assert plant.logged("another FMU", status=ERROR)
     assert plant.logged("format version", status=ERROR)
@@ -421,7 +455,8 @@ def test_corrupted_serialized_states_are_rejected(plant_description, new_plant):
 # --- 4. Several instances ------------------------------------------------------------------------
 
 
-def test_instances_are_independent(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_instances_are_independent(new_plant, version):
     """Two instances of the same loaded library, stepped alternately, equal each alone."""
     configurations = {
         "a": (scenario_start_values("active"), scenario_excitation("active")),
@@ -438,13 +473,13 @@ def test_instances_are_independent(new_plant):
     }
     alone = {}
     for name, (values, u1) in configurations.items():
-        plant = new_plant(f"{name}_alone")
+        plant = new_plant(f"{name}_alone", version)
         plant.initialize(values)
         alone[name] = plant.advance(END, u1)
         plant.free()
     assert not np.array_equal(alone["a"], alone["b"])
 
-    plants = {name: new_plant(name) for name in configurations}
+    plants = {name: new_plant(name, version) for name in configurations}
     for name, plant in plants.items():
         plant.initialize(configurations[name][0])
     together = {name: [] for name in configurations}
@@ -458,31 +493,35 @@ def test_instances_are_independent(new_plant):
 # --- 5. Bad values and calls -----------------------------------------------------------------------
 
 
-def test_parameter_outside_range_is_rejected(new_plant):
-    plant = new_plant()
+@pytest.mark.parametrize("version", VERSIONS)
+def test_parameter_outside_range_is_rejected(new_plant, version):
+    plant = new_plant(version=version)
     with pytest.raises(FMICallException) as raised:
         plant.set({"forearm.mass": -1.0})
     assert raised.value.status == ERROR
     assert plant.logged("forearm.mass", "-1", status=ERROR), plant.messages
 
 
-def test_invalid_parameter_set_fails_initialization(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_invalid_parameter_set_fails_initialization(new_plant, version):
     """forearm.mass = 0 is inside [0, 50] but no mass: exitInitializationMode says so."""
-    plant = new_plant()
+    plant = new_plant(version=version)
     plant.set({"forearm.mass": 0.0})
-    plant.fmu.enterInitializationMode(startTime=0.0)
+    plant.enter_initialization_mode()
     with pytest.raises(FMICallException) as raised:
         plant.fmu.exitInitializationMode()
     assert raised.value.status == ERROR
-    message = plant.logged("fmi3ExitInitializationMode", "forearm.mass = 0", "positive", status=ERROR)
+    function = f"fmi{version[0]}ExitInitializationMode"
+    message = plant.logged(function, "forearm.mass = 0", "positive", status=ERROR)
     assert message, plant.messages
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize(
     ("name", "value", "text"), [("u1", math.nan, "NaN"), ("external_moment", math.inf, "inf")]
 )
-def test_non_finite_input_is_rejected(new_plant, name, value, text):
-    plant = new_plant()
+def test_non_finite_input_is_rejected(new_plant, name, value, text, version):
+    plant = new_plant(version=version)
     plant.initialize()
     with pytest.raises(FMICallException) as raised:
         plant.set({name: value})
@@ -490,7 +529,8 @@ def test_non_finite_input_is_rejected(new_plant, name, value, text):
     assert plant.logged(f"{name} = {text}", "not finite", status=ERROR), plant.messages
 
 
-def test_input_outside_range_is_clamped_with_a_warning(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_input_outside_range_is_clamped_with_a_warning(new_plant, version):
     """u1 = 1.5 acts as u1 = 1: the activation from rest follows a = 1 − exp(−t/τ).
 
     With u = 1 the activation law (3.3), τ da/dt = u − (β + (1 − β) u) a, is
@@ -499,10 +539,9 @@ def test_input_outside_range_is_clamped_with_a_warning(new_plant):
     (measured 4e-12 over 50 steps); 1e-7 leaves room. Unclamped, 1.5 would drive a to
     1.5/(0.2 + 0.8·1.5) = 1.07 with a time constant of 7 ms, 0.04 above at 50 ms.
     """
-    plant = new_plant()
+    plant = new_plant(version=version)
     plant.initialize(scenario_start_values("active"))
-    vr = (c_uint32 * 1)(plant.vr("u1"))
-    status = plant.fmu.fmi3SetFloat64(plant.fmu.component, vr, 1, (fmi3Float64 * 1)(1.5), 1)
+    status = plant.set_float_status("u1", 1.5)
     assert status == WARNING
     assert plant.logged("u1 = 1.5", "clamped", status=WARNING), plant.messages
     assert plant.get(["u1"])[0] == 1.0
@@ -512,8 +551,9 @@ def test_input_outside_range_is_clamped_with_a_warning(new_plant):
     np.testing.assert_allclose(activation, -np.expm1(-t / tau), rtol=0, atol=1e-7)
 
 
-def test_do_step_from_another_time_is_rejected(new_plant):
-    plant = new_plant()
+@pytest.mark.parametrize("version", VERSIONS)
+def test_do_step_from_another_time_is_rejected(new_plant, version):
+    plant = new_plant(version=version)
     plant.initialize()
     plant.fmu.doStep(0.0, 0.25)
     plant.fmu.doStep(0.25, 0.25)  # the instance is at 0.5 s (exact in binary)
@@ -523,9 +563,10 @@ def test_do_step_from_another_time_is_rejected(new_plant):
     assert plant.logged("currentCommunicationPoint = 0.25", "0.5", status=ERROR), plant.messages
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("h", [0.0, -1e-3, math.nan], ids=["zero", "negative", "nan"])
-def test_do_step_without_positive_step_is_rejected(new_plant, h):
-    plant = new_plant()
+def test_do_step_without_positive_step_is_rejected(new_plant, h, version):
+    plant = new_plant(version=version)
     plant.initialize()
     with pytest.raises(FMICallException) as raised:
         plant.fmu.doStep(0.0, h)
@@ -533,20 +574,28 @@ def test_do_step_without_positive_step_is_rejected(new_plant, h):
     assert plant.logged("communicationStepSize", status=ERROR), plant.messages
 
 
-def test_failed_integration_discards_the_step(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_failed_integration_discards_the_step(new_plant, version):
     """Muscles of 1 mg make the system too stiff for the explicit integrator (README): the
     step is discarded with a message, the state stays at its start, and a retry from there
-    is accepted."""
-    plant = new_plant()
+    is accepted. FMI 3 stays in Step Mode ("the same state as before the call"); FMI 2
+    goes to stepFailed, reports the start of the step as fmi2LastSuccessfulTime, and the
+    retry starts from the FMU state saved before the step (4.2.4)."""
+    plant = new_plant(version=version)
     stiff = {"biceps.muscle_mass": 1e-6, "triceps.muscle_mass": 1e-6}
     plant.initialize({**scenario_start_values("active"), **stiff})
     plant.set({"u1": 1.0})
+    saved = plant.fmu.getFMUState()
     before = plant.get(["time", *OUTPUTS])
     with pytest.raises(FMICallException) as raised:
         plant.fmu.doStep(0.0, 0.01)
     assert raised.value.status == DISCARD
-    assert plant.logged("fmi3DoStep", "discarded", "stiff"), plant.messages
+    assert plant.logged(f"fmi{version[0]}DoStep", "discarded", "stiff"), plant.messages
     assert plant.get(["time", *OUTPUTS]).tobytes() == before.tobytes()
+    if version == "2.0":
+        assert plant.fmu.getRealStatus(fmi2LastSuccessfulTime) == 0.0
+        plant.fmu.setFMUState(saved)
+    plant.fmu.freeFMUState(saved)
     plant.fmu.doStep(0.0, 1e-5)
     assert plant.get(["time"])[0] == pytest.approx(1e-5, abs=1e-15)
 
@@ -554,7 +603,8 @@ def test_failed_integration_discards_the_step(new_plant):
 # --- 7. The operating point ------------------------------------------------------------------------
 
 
-def test_default_initialization_holds_the_operating_point(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_default_initialization_holds_the_operating_point(new_plant, version):
     """The default start (equilibrium at θ = 0) with u1 = holding.u1 stays at θ = 0.
 
     holding.u1 is the reference's operating-point excitation (6.29)–(6.31), 0.0057864 (to
@@ -562,7 +612,7 @@ def test_default_initialization_holds_the_operating_point(new_plant):
     arm must stay within 1e-6 rad of 0 (measured 1e-17): the state is an equilibrium of the
     model, so only round-off and the integrator's error could move it.
     """
-    plant = new_plant()
+    plant = new_plant(version=version)
     plant.initialize()
     holding = plant.get(["holding.u1", "holding.u2"])
     _, un = rm.Model().operating_point()
@@ -573,14 +623,15 @@ def test_default_initialization_holds_the_operating_point(new_plant):
     assert np.max(np.abs(angle)) < 1e-6
 
 
-def test_a_physiological_excursion_is_logged_once(new_plant):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_a_physiological_excursion_is_logged_once(new_plant, version):
     """Started with the biceps tendon at 12 % strain, past the 10 % rupture strain, the plant
     warns once at initialisation and reports once, as an event, that the strain is back below
     within the first steps; 100 further steps log nothing more about it.
 
     Ft = Fo (37.5 ε − 0.2375) at ε = 0.12 (3.14): 8311.875 N for Fo = 1950 N.
     """
-    plant = new_plant()
+    plant = new_plant(version=version)
     plant.fmu.setDebugLogging(True, ["logEvents", "logStatusWarning"])
     plant.initialize(
         {"initialization": 3, "initial.biceps.tendon_force": 1950 * (37.5 * 0.12 - 0.2375)}
