@@ -31,6 +31,8 @@ from pathlib import Path
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
+from fmi3_raw import bits, non_finite  # noqa: F401 (the same helpers for FMI 2 values)
+
 #: fmi2Status values.
 OK, WARNING, DISCARD, ERROR, FATAL, PENDING = 0, 1, 2, 3, 4, 5
 STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
@@ -171,6 +173,9 @@ class Fmu:
         self.xml_variables = [
             (element[0].tag, dict(element.attrib)) for element in root.find("ModelVariables")
         ]
+        #: The <ScalarVariable> attributes by name, as written (fmpy fills in FMI 3's
+        #: defaults of ``initial``, also for inputs, which have none in FMI 2.0).
+        self.xml_attributes = {attributes["name"]: attributes for _, attributes in self.xml_variables}
         self.token = self.description.guid
         self.identifier = self.description.coSimulation.modelIdentifier
         self._slave = FMU2Slave(

@@ -18,6 +18,12 @@ Functions" and "Handling min/max Range Violations", and the model descriptions):
 Each non-OK status comes with a logged message that names the variable (or argument) and
 the value. After every rejected call all Float64 variables read as before, bit for bit, and
 none is NaN or infinite.
+
+The tests parametrized over ``version`` run on the FMI 2.0 packages too, through
+``fmi2_raw`` (fmi2SetReal for fmi3SetFloat64, and so on): FMI 2.0 (2.1.3, 4.2.4) asks the
+same statuses, except that an error leads to its error state, a discarded step to
+stepFailed, and the last successful time is a status query, not a doStep output. The FMI 2
+specifics (its NULL arguments, instantiation, status queries) are in ``test_fmi2_fmus.py``.
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ pytestmark = pytest.mark.rust
 
 STEP = 1e-3
 FMUS = ["plant", "lqr"]
+VERSIONS = ["3.0", "2.0"]
 
 
 def rust_display(x: float) -> str:
@@ -77,6 +84,19 @@ def reach(fmu: raw.Fmu, v) -> raw.RawInstance:
     return stepping(fmu) if v.causality == "input" else fmu.new(name="bad")
 
 
+def values_before(fmu: raw.Fmu, i: raw.RawInstance, instantiated: bool) -> dict[str, float]:
+    """Every Float64 value of ``i`` before a call. FMI 2.0 has no fmi2Get in instantiated
+    (4.2.4): there, those of a twin instance sent to the error state by a call that sets
+    nothing (fmi2ExitInitializationMode, not allowed in instantiated)."""
+    if not (instantiated and fmu.version == "2.0"):
+        return i.snapshot()
+    twin = fmu.new(name="twin")
+    assert twin.exit_initialization_mode() == ERROR
+    values = twin.snapshot()
+    twin.free()
+    return values
+
+
 def bounds(v) -> tuple[float | None, float | None]:
     return (
         None if v.min is None else float(v.min),
@@ -97,17 +117,18 @@ def expect_rejected(i, status, before, what, *parts) -> list[str]:
 # --- Float64 values ---------------------------------------------------------------------------
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_non_finite_values_are_errors(raw_fmus, name):
+def test_non_finite_values_are_errors(raw_by_version, name, version):
     """NaN, +Inf and −Inf for every Float64 input and parameter: fmi3Error naming the
     variable and the value; no value changes."""
-    fmu = raw_fmus[name]
+    fmu = raw_by_version[version][name]
     problems, cases = [], 0
     for v in settable(fmu):
         for x in (math.nan, math.inf, -math.inf):
             cases += 1
             i = reach(fmu, v)
-            before = i.snapshot()
+            before = values_before(fmu, i, v.causality != "input")
             status = i.set_float64([v.valueReference], [x])
             problems += expect_rejected(
                 i, status, before, f"{v.name} = {x}", f"{v.name} = {rust_display(x)}", "not finite"
@@ -128,11 +149,12 @@ def _outside(v) -> list[float]:
     return values
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_parameters_outside_their_range_are_errors(raw_fmus, name):
+def test_parameters_outside_their_range_are_errors(raw_by_version, name, version):
     """Every parameter just and far below its min and above its max: fmi3Error naming the
     variable, the value and the range; no value changes."""
-    fmu = raw_fmus[name]
+    fmu = raw_by_version[version][name]
     problems, cases = [], 0
     for v in fmu.float64("parameter"):
         lo, hi = bounds(v)
@@ -140,7 +162,7 @@ def test_parameters_outside_their_range_are_errors(raw_fmus, name):
         for x in _outside(v):
             cases += 1
             i = fmu.new(name="bad")
-            before = i.snapshot()
+            before = values_before(fmu, i, True)
             status = i.set_float64([v.valueReference], [x])
             problems += expect_rejected(
                 i, status, before, f"{v.name} = {x}",
@@ -151,12 +173,13 @@ def test_parameters_outside_their_range_are_errors(raw_fmus, name):
     assert problems == [], "\n".join(problems)
 
 
-def test_inputs_outside_their_range_are_clamped_with_a_warning(raw_fmus):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_inputs_outside_their_range_are_clamped_with_a_warning(raw_by_version, version):
     """Every input with a range (the plant's u1, u2; the controller's signals have none),
     just and far outside it, in Step Mode: fmi3Warning naming the variable and the value,
     and the input acts as the nearest bound (as the model description says), read back
     after the next step."""
-    fmu = raw_fmus["plant"]
+    fmu = raw_by_version[version]["plant"]
     assert any(_outside(v) for v in fmu.float64("input")), "the plant's inputs have ranges"
     problems, cases = [], 0
     for v in fmu.float64("input"):
@@ -187,14 +210,15 @@ def test_inputs_outside_their_range_are_clamped_with_a_warning(raw_fmus):
 UNBOUNDED_VALUES = (1e300, -1e300, 1.7976931348623157e308, -1.7976931348623157e308, 5e-324)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_absurd_inputs_without_a_range_give_finite_outputs_or_a_discard(raw_fmus, name):
+def test_absurd_inputs_without_a_range_give_finite_outputs_or_a_discard(raw_by_version, name, version):
     """Inputs without min/max (the plant's external_moment, the controller's y1 … y8) at
     ±1e300, ±DBL_MAX and the smallest subnormal: the set is accepted; the step after it
     either succeeds with every value finite (the controller's excitations inside
     [u_min, u_max]) or is discarded with a message naming the input and its value, the
     state as before the step."""
-    fmu = raw_fmus[name]
+    fmu = raw_by_version[version][name]
     problems, cases = [], 0
     for v in fmu.float64("input"):
         if bounds(v) != (None, None):
@@ -215,7 +239,7 @@ def test_absurd_inputs_without_a_range_give_finite_outputs_or_a_discard(raw_fmus
                     problems.append(f"{what}: discarded without naming the input: {i.messages[-1:]}")
                 # The values before the step: those of the saved state.
                 current = i.snapshot()
-                assert i.call("fmi3SetFMUState", state) == OK
+                assert i.set_state(state) == OK
                 problems += unchanged(i, current, f"{what}, discarded")
             elif status != OK:
                 problems.append(f"{what}: step returned {STATUS_NAMES[status]}: {i.messages[-1:]}")
@@ -231,13 +255,14 @@ def test_absurd_inputs_without_a_range_give_finite_outputs_or_a_discard(raw_fmus
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_every_parameter_at_its_bounds_fails_cleanly_or_runs_finite(raw_fmus, name):
+def test_every_parameter_at_its_bounds_fails_cleanly_or_runs_finite(raw_by_version, name, version):
     """Every parameter at its min and at its max (inside its range, often absurd: no mass,
     50 kg forearms, 1e5 N muscles): the set is accepted; initialisation either succeeds or
     is fmi3Error with a message; then 20 steps of 1 ms with full biceps excitation either
     succeed or are discarded with a message; every value stays finite throughout."""
-    fmu = raw_fmus[name]
+    fmu = raw_by_version[version][name]
     excite = {"u1": 1.0} if name == "plant" else {"y1": 0.1}
     problems, cases, outcomes = [], 0, {"init error": 0, "discard": 0, "ran": 0}
     for v in fmu.float64("parameter"):
@@ -250,9 +275,9 @@ def test_every_parameter_at_its_bounds_fails_cleanly_or_runs_finite(raw_fmus, na
                 continue
             i.enter_initialization_mode()
             before = len(i.messages)
-            if i.call("fmi3ExitInitializationMode") != OK:
+            if i.exit_initialization_mode() != OK:
                 outcomes["init error"] += 1
-                if not i.logged("fmi3ExitInitializationMode", status=ERROR, since=before):
+                if not i.logged(fmu.name("ExitInitializationMode"), status=ERROR, since=before):
                     problems.append(f"{what}: initialisation failed without a message")
                 problems += [f"{what}: {n} = {value} after a failed initialisation"
                              for n, value in raw.non_finite(i.snapshot()).items()]
@@ -267,7 +292,7 @@ def test_every_parameter_at_its_bounds_fails_cleanly_or_runs_finite(raw_fmus, na
                 t = last
             if status == DISCARD:
                 outcomes["discard"] += 1
-                if not i.logged("fmi3DoStep", "discarded", status=DISCARD):
+                if not i.logged(fmu.name("DoStep"), "discarded", status=DISCARD):
                     problems.append(f"{what}: discarded without a message")
             elif status != OK:
                 problems.append(f"{what}: step returned {STATUS_NAMES[status]}: {i.messages[-1:]}")
@@ -275,28 +300,30 @@ def test_every_parameter_at_its_bounds_fails_cleanly_or_runs_finite(raw_fmus, na
                 outcomes["ran"] += 1
             problems += [f"{what}: {n} = {value}" for n, value in raw.non_finite(i.snapshot()).items()]
             i.free()
-    print(f"\n{name}: {cases} parameter bounds: {outcomes}")
+    print(f"\n{name} FMI {version}: {cases} parameter bounds: {outcomes}")
     assert cases == 2 * len(fmu.float64("parameter"))
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_enumeration_values_that_are_no_item_are_errors(raw_fmus, name):
-    """0, −1, one past the last item and the int64 extremes for every Enumeration: fmi3Error
-    naming the variable and the value; no value changes."""
-    fmu = raw_fmus[name]
+def test_enumeration_values_that_are_no_item_are_errors(raw_by_version, name, version):
+    """0, −1, one past the last item and the integer extremes (int64 for fmi3SetInt64, int32
+    for fmi2SetInteger) for every Enumeration: an error naming the variable and the value;
+    no value changes, the enumeration keeps its start value."""
+    fmu = raw_by_version[version][name]
+    bits = 63 if version == "3.0" else 31
     problems, cases = [], 0
     for v in fmu.enumerations():
         items = len(v.declaredType.items)
-        for x in (0, -1, items + 1, 2**63 - 1, -(2**63)):
+        for x in (0, -1, items + 1, 2**bits - 1, -(2**bits)):
             cases += 1
             i = fmu.new(name="bad")
-            before = i.snapshot()
-            _, choices_before = i.get_int64([v.valueReference])
+            before = values_before(fmu, i, True)
             status = i.set_int64([v.valueReference], [x])
             what = f"{v.name} = {x}"
             problems += expect_rejected(i, status, before, what, what, "is not an item")
-            if i.get_int64([v.valueReference])[1] != choices_before:
+            if i.get_int64([v.valueReference])[1] != [int(v.start)]:
                 problems.append(f"{v.name} = {x}: the enumeration changed")
             i.free()
     assert cases == 5 * len(fmu.enumerations())
@@ -556,12 +583,14 @@ def test_instantiation_with_bad_arguments_returns_null_with_a_message(raw_fmus, 
 # --- fmi3DoStep and fmi3EnterInitializationMode arguments ---------------------------------------
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_communication_points_off_the_instance_time_are_errors(raw_fmus, name):
+def test_communication_points_off_the_instance_time_are_errors(raw_by_version, name, version):
     """currentCommunicationPoint must be the instance's time (4.2.1: at the first step the
     startTime, then where the last step ended): 0.5 s ahead, 1 ms and 1 µs behind, NaN and
-    ±Inf are fmi3Error naming the argument and the value; nothing changes."""
-    fmu = raw_fmus[name]
+    ±Inf are an error naming the argument and the value; nothing changes; FMI 3 reports the
+    instance's time as lastSuccessfulTime."""
+    fmu = raw_by_version[version][name]
     problems = []
     for t in (STEP + 0.5, STEP - 1e-3, STEP - 1e-6, math.nan, math.inf, -math.inf):
         i = stepping(fmu)
@@ -569,19 +598,20 @@ def test_communication_points_off_the_instance_time_are_errors(raw_fmus, name):
         status, last = i.do_step(t, STEP)
         what = f"currentCommunicationPoint = {t}"
         problems += expect_rejected(i, status, before, what, f"currentCommunicationPoint = {rust_display(t)}")
-        if last != STEP:
+        if version == "3.0" and last != STEP:
             problems.append(f"{what}: lastSuccessfulTime = {last}, expected the instance's time {STEP}")
         i.free()
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_step_sizes(raw_fmus, name):
+def test_step_sizes(raw_by_version, name, version):
     """communicationStepSize must be > 0 (4.2.1): 0, −1, NaN and ±Inf are fmi3Error naming it,
     nothing changes. 1e-12 s is a step like any other: fmi3OK, time t + 1e-12. 1e6 s either
     completes (fmi3OK, finite values at t + 1e6) or is discarded with a message within a few
     seconds, the state as before."""
-    fmu = raw_fmus[name]
+    fmu = raw_by_version[version][name]
     problems = []
     for h in (0.0, -1.0, math.nan, math.inf, -math.inf):
         i = stepping(fmu)
@@ -604,7 +634,7 @@ def test_step_sizes(raw_fmus, name):
     start = time.perf_counter()
     status, last = i.do_step(STEP, 1e6)
     elapsed = time.perf_counter() - start
-    print(f"\n{name}: a step of 1e6 s returned {STATUS_NAMES[status]} after {elapsed:.2f} s")
+    print(f"\n{name} FMI {version}: a step of 1e6 s returned {STATUS_NAMES[status]} after {elapsed:.2f} s")
     if elapsed > 10:
         problems.append(f"h = 1e6: took {elapsed:.1f} s")
     if status == OK:
@@ -612,7 +642,7 @@ def test_step_sizes(raw_fmus, name):
             problems.append(f"h = 1e6: OK but lastSuccessfulTime {last}, time {i.get(['time'])}")
         problems += [f"h = 1e6: {n} = {v}" for n, v in raw.non_finite(i.snapshot()).items()]
     elif status == DISCARD:
-        if not i.logged("fmi3DoStep", "discarded", "1000000", status=DISCARD):
+        if not i.logged(fmu.name("DoStep"), "discarded", "1000000", status=DISCARD):
             problems.append(f"h = 1e6: discarded without a message naming the step: {i.messages[-1:]}")
         if last != STEP:
             problems.append(f"h = 1e6: discarded but lastSuccessfulTime = {last}")
@@ -623,14 +653,16 @@ def test_step_sizes(raw_fmus, name):
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_steps_past_the_stop_time_are_errors(raw_fmus, name):
+def test_steps_past_the_stop_time_are_errors(raw_by_version, name, version):
     """"If the environment tries to compute past stopTime, the FMU has to return fmi3Error"
-    (2.3.3, fmi3EnterInitializationMode); a step that ends on it is fine."""
-    fmu = raw_fmus[name]
+    (2.3.3, fmi3EnterInitializationMode; FMI 2.0, 2.1.6, fmi2SetupExperiment: fmi2Error); a
+    step that ends on it is fine."""
+    fmu = raw_by_version[version][name]
     i = fmu.new()
     assert i.enter_initialization_mode(0.0, stop=0.01) == OK
-    assert i.call("fmi3ExitInitializationMode") == OK
+    assert i.exit_initialization_mode() == OK
     assert i.do_step(0.0, 0.01) == (OK, 0.01), "a step that ends on stopTime"
     before = i.snapshot()
     status, _ = i.do_step(0.01, STEP)
@@ -639,10 +671,12 @@ def test_steps_past_the_stop_time_are_errors(raw_fmus, name):
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_bad_start_and_stop_times_are_errors(raw_fmus, name):
-    """startTime NaN or ±Inf, a defined stopTime NaN or before startTime: fmi3Error naming it."""
-    fmu = raw_fmus[name]
+def test_bad_start_and_stop_times_are_errors(raw_by_version, name, version):
+    """startTime NaN or ±Inf, a defined stopTime NaN or before startTime: an error naming it,
+    from the function that takes them (fmi3EnterInitializationMode, fmi2SetupExperiment)."""
+    fmu = raw_by_version[version][name]
     problems = []
     for start, stop, text in (
         (math.nan, None, "startTime = NaN"),
@@ -652,20 +686,24 @@ def test_bad_start_and_stop_times_are_errors(raw_fmus, name):
         (1.0, 0.5, "stopTime = 0.5"),
     ):
         i = fmu.new()
-        before = i.snapshot()
+        before = values_before(fmu, i, True)
         status = i.enter_initialization_mode(start, stop)
-        problems += expect_rejected(i, status, before, f"start {start}, stop {stop}", text)
+        problems += expect_rejected(
+            i, status, before, f"start {start}, stop {stop}", fmu.name("Experiment"), text
+        )
         i.free()
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("name", FMUS)
-def test_after_a_rejected_value_the_saved_state_continues_the_run(raw_fmus, name):
+def test_after_a_rejected_value_the_saved_state_continues_the_run(raw_by_version, name, version):
     """The state is not lost: a NaN set in Step Mode is fmi3Error (Terminated), and
     fmi3SetFMUState of the state saved before it continues exactly like a run that never
     saw the NaN (Status Returned by Functions: after fmi3Error "it is possible to restore a
-    previously retrieved FMU state")."""
-    fmu = raw_fmus[name]
+    previously retrieved FMU state"; FMI 2.0, 2.1.3: from the error state, "it can be tried
+    to restart the simulation from a formerly stored FMU state")."""
+    fmu = raw_by_version[version][name]
     first_input = fmu.float64("input")[0]
 
     def run(i, k_from, k_to):
@@ -686,7 +724,7 @@ def test_after_a_rejected_value_the_saved_state_continues_the_run(raw_fmus, name
     status, state = i.get_state()
     assert status == OK
     assert i.set_float64([first_input.valueReference], [math.nan]) == ERROR
-    assert i.do_step(10 * STEP, STEP)[0] == ERROR, "Terminated after the error"
-    assert i.call("fmi3SetFMUState", state) == OK, i.messages[-1:]
+    assert i.do_step(10 * STEP, STEP)[0] == ERROR, "Terminated (FMI 2: error) after the error"
+    assert i.set_state(state) == OK, i.messages[-1:]
     assert run(i, 10, 20) == expected[10:], "the restored run differs from the straight one"
     i.free()
