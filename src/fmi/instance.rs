@@ -56,7 +56,6 @@ pub struct Names {
     pub deserialize_fmu_state: &'static str,
     /// The FMU-state argument of those functions.
     pub fmu_state: &'static str,
-    pub fatal: &'static str,
     pub float_type: &'static str,
     pub enumeration_type: &'static str,
 }
@@ -83,7 +82,6 @@ const FMI3_NAMES: Names = Names {
     serialize_fmu_state: "fmi3SerializeFMUState",
     deserialize_fmu_state: "fmi3DeserializeFMUState",
     fmu_state: "FMUState",
-    fatal: "fmi3Fatal",
     float_type: "Float64",
     enumeration_type: "Enumeration (accessed as Int64)",
 };
@@ -110,7 +108,6 @@ const FMI2_NAMES: Names = Names {
     serialize_fmu_state: "fmi2SerializeFMUstate",
     deserialize_fmu_state: "fmi2DeSerializeFMUstate",
     fmu_state: "FMUstate",
-    fatal: "fmi2Fatal",
     float_type: "Real",
     enumeration_type: "Enumeration (accessed as Integer)",
 };
