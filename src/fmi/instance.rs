@@ -645,12 +645,13 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// Whether `v` may be set in the current state (FMI 3.0, 2.2.6; FMI 2.0, 2.2.7 and the
-    /// footnotes of 4.2.4, which keep inputs out of "instantiated").
+    /// footnotes of 4.2.4). Inputs are accepted in every state that allows setting, in
+    /// FMI 2 too: 4.2.4's footnote 1 keeps them out of "instantiated", but an input set
+    /// there only acts from the start, FMI 3 and the Reference-FMUs accept it, and fmpy's
+    /// simulate_fmu sets input start values there.
     fn settable(&mut self, function: &str, v: &Variable) -> Result<(), Status> {
         let ok = match (v.causality, v.variability) {
-            (Causality::Input, _) => {
-                S::VERSION == Version::Fmi3 || self.state != State::Instantiated
-            }
+            (Causality::Input, _) => true,
             (Causality::Parameter, Variability::Tunable) => true,
             (Causality::Parameter, Variability::Fixed) => {
                 matches!(self.state, State::Instantiated | State::InitializationMode)
@@ -666,11 +667,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
                 self.names().exit_initialization_mode
             )
             .into(),
-            Causality::Input => format!(
-                "an input, settable from {} on",
-                self.names().enter_initialization_mode
-            )
-            .into(),
+            Causality::Input => unreachable!("inputs are settable"),
             Causality::Independent => "the independent variable".into(),
             Causality::CalculatedParameter => "a calculated parameter".into(),
             Causality::Output => "an output".into(),
@@ -1643,11 +1640,12 @@ mod tests {
                 &[StepMode, StepFailed, Terminated, Error],
                 None,
             ),
-            // Footnotes 1, 3, 6: an input from initializationMode on until stepComplete.
+            // Footnotes 3, 6: an input in initializationMode and stepComplete; footnote 1
+            // excludes instantiated, where it is accepted beyond the standard (see settable).
             (
                 "fmi2SetReal",
                 |i| i.set_float64(&[plant::U1], &[0.5]),
-                &[InitializationMode, StepMode],
+                &[Instantiated, InitializationMode, StepMode],
                 None,
             ),
             // A fixed parameter: initial = exact (1, 3), not tunable (6).
@@ -1782,14 +1780,7 @@ mod tests {
     }
 
     #[test]
-    fn fmi2_inputs_wait_for_initialization_mode_and_parameters_are_not_initial_unknowns() {
-        let (mut i, messages) = instance2();
-        assert_eq!(i.set_float64(&[plant::U1], &[0.5]), Status::Error);
-        assert!(
-            last(&messages).contains("u1 cannot be set in state instantiated: it is an input, settable from fmi2EnterInitializationMode on"),
-            "{}",
-            last(&messages)
-        );
+    fn fmi2_initialization_mode_reads_outputs_and_initial_unknowns_only() {
         let (mut i, messages) = reach2(State::InitializationMode);
         assert_eq!(i.set_float64(&[plant::U1], &[0.5]), Status::Ok);
         let mut value = [0.0; 2];

@@ -20,6 +20,10 @@ modelDescription.xml, never from the FMUs' code:
   while fmi2DoStep is pending (canRunAsynchronuously = false: never).
 - 2.2.7: "It is not allowed to call function fmi2SetReal on an independent variable".
 
+One cell goes beyond the table on purpose: an input can be set in instantiated (footnote 1
+keeps inputs out; FMI 3.0 and the Reference-FMUs accept them, and fmpy's simulate_fmu sets
+input start values there).
+
 The states: instantiated, initializationMode, stepComplete, stepFailed (the plant, after a
 discarded step), terminated and error. stepInProgress and stepCanceled need an
 asynchronous step and fatal a panic (the Rust unit tests of src/fmi/export2.rs cover it).
@@ -228,6 +232,11 @@ def _plain(function: str, *args) -> Callable[[raw.RawInstance, Context], int]:
 
 
 MODEL_EXCHANGE = "Model Exchange only: not in the co-simulation table (4.2.4)"
+#: The one cell where the FMUs go beyond the table, deliberately.
+INPUTS_EARLY = (
+    "; footnote 1 keeps inputs out of instantiated, where the FMUs accept them as FMI 3.0 and "
+    "the Reference-FMUs do (fmpy's simulate_fmu sets input start values there)"
+)
 GET = "fmi2GetXXX: 4.2.4 columns 2 (outputs, initial unknowns), x, 8, 7, x, 7"
 SET = "fmi2SetXXX: 4.2.4 footnotes 1, 3, 6"
 STATUS_STATES = frozenset({STEP_COMPLETE, STEP_FAILED, TERMINATED})
@@ -288,10 +297,13 @@ def calls(fmu: raw.Fmu) -> list[Call]:
         kinds.setdefault((v.causality, v.variability), v)
     for (causality, variability), v in sorted(kinds.items()):
         value = float(v.start) if v.start is not None else 0.0
+        states, why = settable_states(fmu, v), SET
+        if causality == "input":
+            states, why = states | {INSTANTIATED}, SET + INPUTS_EARLY
         table.append((
             f"fmi2SetReal ({causality}, {variability}: {v.name})", "fmi2SetReal",
             lambda i, c, v=v, value=value: i.set_float64([v.valueReference], [value]),
-            settable_states(fmu, v), SET, None, OK,
+            states, why, None, OK,
         ))
     for v in enumerations[:1]:
         table.append((

@@ -22,13 +22,15 @@ import zipfile
 from ctypes import CFUNCTYPE, _Pointer, byref, c_char, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
 from pathlib import Path
 
+import numpy as np
 import pytest
-from fmpy import read_model_description
+from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Model, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.validation import validate_fmu
 
 import fmi2_raw as raw
 import fmi3_raw
+import reference_model as rm
 from fmi2_raw import DISCARD, ERROR, OK, STATUS_NAMES, WARNING, array
 
 pytestmark = pytest.mark.rust
@@ -417,21 +419,19 @@ def test_unknown_value_references_are_errors(raw_fmus2, name):
 # --- What FMI 2.0 does otherwise ------------------------------------------------------------------
 
 
-def test_inputs_are_set_from_initialization_mode_on(raw_fmus2):
-    """4.2.4, footnote 1: in instantiated only variables with initial = exact or approx are
-    set, "this does not include inputs as they do not have an initial attribute"; from
-    initializationMode on they are (footnote 3)."""
-    fmu = raw_fmus2["plant"]
-    i = fmu.new()
-    assert i.set({"u1": 0.5}) == ERROR
-    assert i.logged("fmi2SetReal: u1 cannot be set in state instantiated", "input", status=ERROR), i.messages
-    i.free()
-    i = fmu.new()
-    assert i.enter_initialization_mode() == OK
-    assert i.set({"u1": 0.5}) == OK
-    assert i.exit_initialization_mode() == OK
-    assert i.get(["u1"]) == [0.5]
-    i.free()
+def test_an_input_set_in_instantiated_acts_from_the_start(plant_fmu2):
+    """Beyond 4.2.4's footnote 1 (no inputs before initializationMode), as FMI 3.0 and the
+    Reference-FMUs: fmpy's simulate_fmu sets the start value of an input in instantiated,
+    and the input holds it from t = 0: with u1 = 1 from rest the activation follows
+    a = 1 − exp(−t/τ) (3.3), τ = 10 ms for the biceps (Table 5.1)."""
+    result = simulate_fmu(
+        str(plant_fmu2), stop_time=0.02, output_interval=STEP,
+        start_values={"u1": 1.0, "initialization": 2}, output=["u1", "biceps.activation"],
+    )
+    assert list(result["u1"]) == [1.0] * len(result)
+    t = result["time"]
+    expected = -np.expm1(-t / rm.BICEPS.tau)
+    assert np.max(np.abs(result["biceps.activation"] - expected)) < 1e-7
 
 
 def test_initialization_mode_reads_only_outputs_and_initial_unknowns(raw_fmus2):

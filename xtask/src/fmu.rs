@@ -177,8 +177,9 @@ fn escape(text: &str) -> String {
 const FMI2_NOTES: &str = "\n<h2>FMI 2.0</h2>\n<ul>\n<li>The same binary, variables, value \
     references and behaviour as the FMI 3.0 FMU; Float64 variables are Real, Enumerations are \
     read and set with fmi2GetInteger and fmi2SetInteger.</li>\n<li>fmi2SetupExperiment gives \
-    startTime and stopTime; inputs can be set from fmi2EnterInitializationMode on, and in \
-    Initialization Mode only outputs and calculated parameters can be read.</li>\n<li>After \
+    startTime and stopTime. Nothing can be read in instantiated, and in Initialization Mode \
+    only outputs and calculated parameters. Inputs can be set from instantiated on (FMI 2.0 \
+    lets them wait for Initialization Mode; an input set earlier acts from the start).</li>\n<li>After \
     fmi2Discard the FMU is in stepFailed: fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the \
     time it stayed at, and fmi2SetFMUstate of a state saved before the step retries it. After \
     fmi2Error only reading, fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance are \
