@@ -58,7 +58,8 @@ unsafe fn handle<'a, M: Model, S: Sink>(instance: *mut c_void) -> Option<&'a mut
 }
 
 /// Frees the instance behind `instance` and its FMU states; ignores anything else (null, a
-/// freed or foreign pointer), as both standards' fmiFreeInstance do for null.
+/// freed or foreign pointer), as both standards' fmiFreeInstance do for null. A panic while
+/// dropping is caught: there is no status to report it with.
 ///
 /// # Safety
 /// As [`handle`].
@@ -79,10 +80,12 @@ pub unsafe fn free<M: Model, S: Sink>(instance: *mut c_void) {
     if removed {
         // SAFETY: the address was registered by `register` and is removed now, once.
         let handle = unsafe { Box::from_raw(instance.cast::<Handle<M, S>>()) };
-        for state in &handle.states {
-            // SAFETY: each registered state is a live Box this instance allocated.
-            drop(unsafe { Box::from_raw(*state) });
-        }
+        let _ = catch_unwind(AssertUnwindSafe(move || {
+            for state in &handle.states {
+                // SAFETY: each registered state is a live Box this instance allocated.
+                drop(unsafe { Box::from_raw(*state) });
+            }
+        }));
     }
 }
 
