@@ -350,7 +350,7 @@ pub unsafe fn do_step<M: Model>(
 
 /// What an fmi2Get*Status call asks (fmi2StatusKind).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StatusKind {
+enum StatusKind {
     DoStepStatus,
     PendingStatus,
     LastSuccessfulTime,
