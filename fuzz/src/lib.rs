@@ -4,7 +4,7 @@
 use arbitrary::Arbitrary;
 use forearm::fmi::Model;
 use forearm::fmi::description::{Causality, Kind, Variable};
-use forearm::fmi::instance::{Instance, SavedState, Sink, Status};
+use forearm::fmi::instance::{Instance, SavedState, Sink, Status, Version};
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -28,7 +28,9 @@ impl Messages {
 }
 
 impl Sink for Messages {
-    fn emit(&self, status: Status, category: &str, message: &str) {
+    const VERSION: Version = Version::Fmi3;
+
+    fn emit(&self, status: Status, category: &str, _instance: &str, message: &str) {
         assert!(!category.is_empty() && !message.is_empty());
         self.0.borrow_mut().push(status);
     }
