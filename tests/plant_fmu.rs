@@ -1,6 +1,8 @@
 //! The packaged forearm_plant.fmu, loaded with the `fmi` importer crate, against the core
 //! library stepped the same way.
 
+mod support;
+
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use forearm::FormulationKind;
@@ -12,22 +14,10 @@ use forearm::formulation::Inputs;
 use forearm::plant::{AnyPlant, Tolerances};
 use forearm::scenario::{self, Scenario};
 use std::path::PathBuf;
-use std::process::Command;
-use std::sync::OnceLock;
 
-/// Packages the FMUs once per test run (`cargo xtask fmu`), returning the plant's path.
-fn plant_fmu() -> &'static PathBuf {
-    static PATH: OnceLock<PathBuf> = OnceLock::new();
-    PATH.get_or_init(|| {
-        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-        let status = Command::new(env!("CARGO"))
-            .args(["run", "--quiet", "--release", "-p", "xtask", "--", "fmu"])
-            .current_dir(&root)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "cargo xtask fmu failed");
-        root.join("target/fmu/forearm_plant.fmu")
-    })
+/// The packaged plant (`cargo xtask fmu`, once per test binary).
+fn plant_fmu() -> PathBuf {
+    support::packaged("forearm_plant")
 }
 
 const STEP: f64 = 1e-3;
