@@ -6,6 +6,7 @@ mod figures;
 mod fmu;
 mod master;
 mod reproduction;
+mod ssp;
 mod suite;
 
 use clap::{Parser, Subcommand};
@@ -90,6 +91,9 @@ enum Task {
         #[arg(long, default_value = "out/loop_rust.csv")]
         out: PathBuf,
     },
+    /// Package the closed loop as SSP: target/fmu/forearm_loop.ssp (FMI 2.0 FMUs) and
+    /// forearm_loop_fmi3.ssp (FMI 3), with the connections and the perturbed start.
+    Ssp,
     /// A, B, C, the operating point and K of each strategy, as JSON.
     Linearization {
         #[arg(long)]
@@ -146,6 +150,7 @@ fn main() -> ExitCode {
             step,
             out,
         } => master::run(&strategy, duration, step, &out),
+        Task::Ssp => ssp::write_all().map(|_| ()),
         Task::Linearization { out } => control::linearization(&out),
         Task::Fmu => fmu::package_all().map(|_| ()),
         Task::ModelDescriptions => fmu::write_model_descriptions(),

@@ -1,0 +1,165 @@
+"""The closed loop as SSP (`cargo xtask ssp`): the FMI 2.0 package in fmpy's SSP simulator,
+the FMI 3 package turned into one closed-loop FMU by fmu-manipulation-toolbox's container.
+
+Masters schedule a loop differently, so each is compared twice: bit for bit with a Python
+master that schedules as it does, and within a bound with the main job's loop
+(xtask/python/demo.py), which reads the plant at t, feeds the controller, and steps the plant
+with the u of that same t.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi3 import FMU3Slave
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import read_ssd
+
+from conftest import REPO_ROOT, _run_cargo
+
+sys.path.insert(0, str(REPO_ROOT / "xtask" / "python"))
+import demo  # noqa: E402  (the main job's fmpy master)
+
+pytestmark = pytest.mark.rust
+
+STEP = 1e-3
+STOP = 3.0
+RECORDED = [
+    "elbow.angle",
+    "biceps.tendon_force",
+    "triceps.tendon_force",
+    "biceps.activation",
+    "triceps.activation",
+]
+SIGNALS = [f"y{k}" for k in range(1, 9)]
+
+
+@pytest.fixture(scope="module")
+def packages(plant_fmu, lqr_fmu):
+    """(FMI 2 SSP, FMI 3 SSP, the SSP's parameter set as {component.variable: (type, value)})."""
+    _run_cargo(["cargo", "xtask", "ssp"])
+    fmu_dir = REPO_ROOT / "target" / "fmu"
+    ssp2, ssp3 = fmu_dir / "forearm_loop.ssp", fmu_dir / "forearm_loop_fmi3.ssp"
+    ssd = read_ssd(str(ssp2))  # validates SystemStructure.ssd against the SSP 1.0 schema
+    (binding,) = ssd.system.parameterBindings
+    (parameter_set,) = binding.parameterValues
+    parameters = {p.name: (p.type, p.value) for p in parameter_set.parameters}
+    return ssp2, ssp3, parameter_set, parameters
+
+
+@pytest.fixture(scope="module")
+def main_job_loop(plant_fmu, lqr_fmu):
+    return demo.closed_loop(str(plant_fmu), str(lqr_fmu))
+
+
+def instantiate(path: Path, name: str, parameters: dict) -> tuple[FMU3Slave, dict]:
+    """An FMI 3 instance with the SSP's parameters of component `name` set, initialised."""
+    description = read_model_description(str(path))
+    variables = {v.name: v for v in description.modelVariables}
+    fmu = FMU3Slave(
+        guid=description.guid,
+        unzipDirectory=extract(str(path)),
+        modelIdentifier=description.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+    fmu.instantiate()
+    for key, (kind, value) in parameters.items():
+        component, variable = key.split(".", 1)
+        if component == name:
+            vr = [variables[variable].valueReference]
+            if kind == "Real":
+                fmu.setFloat64(vr, [float(value)])
+            else:
+                fmu.setInt64(vr, [int(value)])
+    fmu.enterInitializationMode(startTime=0.0)
+    fmu.exitInitializationMode()
+    return fmu, variables
+
+
+def jacobi_loop(plant_fmu, lqr_fmu, parameters) -> np.ndarray:
+    """fmpy's SSP schedule, written out: every connector starts at 0; each step, the plant
+    and then the controller step with the inputs of the last exchange, and the outputs after
+    the step are exchanged. Rows: the time at the step's start, then RECORDED after it."""
+    plant, pv = instantiate(plant_fmu, "plant", parameters)
+    lqr, lv = instantiate(lqr_fmu, "lqr", parameters)
+    vrs = lambda variables, names: [variables[n].valueReference for n in names]  # noqa: E731
+    y, u = [0.0] * 8, [0.0, 0.0]
+    rows, t = [], 0.0
+    while t < STOP:
+        plant.setFloat64(vrs(pv, ["u1", "u2"]), u)
+        plant.doStep(t, STEP)
+        new_y = plant.getFloat64(vrs(pv, SIGNALS))
+        recorded = plant.getFloat64(vrs(pv, RECORDED))
+        lqr.setFloat64(vrs(lv, SIGNALS), y)
+        lqr.doStep(t, STEP)
+        u = lqr.getFloat64(vrs(lv, ["u1", "u2"]))
+        y = new_y
+        rows.append([t, *recorded])
+        t += STEP
+    for fmu in (plant, lqr):
+        fmu.terminate()
+        fmu.freeInstance()
+    return np.array(rows)
+
+
+def test_the_parameter_set_starts_the_plant_at_the_perturbed_point(packages, main_job_loop):
+    """The SSP's initial state is the main job's: xn (as the controller computes it) + z0."""
+    _, _, _, parameters = packages
+    assert parameters["plant.initialization"] == ("Integer", "3")
+    assert parameters["lqr.strategy"] == ("Integer", "3")
+    assert float(parameters["plant.initial.elbow.angle"][1]) == main_job_loop["elbow.angle"][0]
+    assert float(parameters["plant.initial.biceps.tendon_force"][1]) == (
+        main_job_loop["biceps.tendon_force"][0]
+    )
+
+
+def test_the_fmi2_package_runs_in_fmpys_ssp_simulator(packages, plant_fmu, lqr_fmu, main_job_loop):
+    """simulate_ssp on the FMI 2.0 FMUs equals the same schedule run on the FMI 3 FMUs bit for
+    bit (one core behind both interfaces). Against the main job's loop its schedule lags the
+    feedback by one step and starts from zero connectors: the angle differs by at most 3.7e-3
+    rad (measured, in the first 0.1 s), bound 5e-3; by 3 s both rest at the operating point
+    (measured difference 5e-7 rad, bound 1e-5)."""
+    ssp2, _, parameter_set, parameters = packages
+    ssp = simulate_ssp(str(ssp2), stop_time=STOP, step_size=STEP, parameter_set=parameter_set)
+    jacobi = jacobi_loop(plant_fmu, lqr_fmu, parameters)
+    assert len(ssp) == len(jacobi)
+    np.testing.assert_array_equal(ssp["time"], jacobi[:, 0])
+    for k, name in enumerate(RECORDED):
+        np.testing.assert_array_equal(ssp[name], jacobi[:, 1 + k], err_msg=name)
+    # Row k holds the values after the step from t_k, the main job's row k + 1. (Its clock
+    # sums the steps, so it takes one step past 3 s; that row is left out.)
+    angle = np.asarray(main_job_loop["elbow.angle"])[1:]
+    difference = np.abs(ssp["elbow.angle"][: len(angle)] - angle)
+    assert difference.max() < 5e-3, f"max |Δθ| = {difference.max():.2e} rad"
+    assert difference[-1] < 1e-5, f"|Δθ(3 s)| = {difference[-1]:.2e} rad"
+
+
+def test_the_fmi3_package_becomes_one_closed_loop_fmu(packages, tmp_path, main_job_loop):
+    """fmu-manipulation-toolbox builds an FMI 3 container FMU from forearm_loop_fmi3.ssp (its
+    connections). Its SSP reader does not apply ParameterBindings, so the SSP's parameter set
+    goes in as the container's start values. fmpy simulates the container: it starts at the
+    perturbed state and returns to the operating point; its internal schedule differs from
+    the main job's by at most 4.1e-4 rad in the angle (measured), bound 1e-3."""
+    from fmu_manipulation_toolbox.assembly import Assembly
+
+    _, ssp3, _, parameters = packages
+    shutil.copy(ssp3, tmp_path / ssp3.name)
+    assembly = Assembly(ssp3.name, default_step_size=STEP, fmu_directory=tmp_path)
+    for key, (_, value) in parameters.items():
+        component, port = key.split(".", 1)
+        assembly.root.add_start_value(f"forearm_{component}.fmu", port, value)
+    assembly.make_fmu(fmi_version=3)
+    container = tmp_path / "forearm_loop_fmi3.fmu"
+    assert read_model_description(str(container)).fmiVersion == "3.0"
+    result = simulate_fmu(str(container), stop_time=STOP, output_interval=STEP)
+    angle = np.asarray(main_job_loop["elbow.angle"])
+    assert len(result) == len(angle)
+    assert result["elbow.angle"][0] == angle[0]
+    difference = np.abs(result["elbow.angle"] - angle)
+    assert difference.max() < 1e-3, f"max |Δθ| = {difference.max():.2e} rad"
+    assert abs(result["elbow.angle"][-1]) < 1e-5
