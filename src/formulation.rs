@@ -274,6 +274,33 @@ pub fn slack_mode(
     })
 }
 
+/// The event indicators of the slack guard, one per tendon: continuous functions of the
+/// state whose sign says what [`slack_mode`] calls for from `mode`, negative for slack.
+/// With ε = (lt − lts)/lts and v = (dltm/dθ·θ̇ − l̇m)/vmax, the tendon's length rate as if
+/// it were taut (normalised so that both terms are dimensionless):
+///
+/// - taut: max(ε, v), below 0 exactly when lt < lts while the tendon shortens;
+/// - slack: v, which crosses 0 upwards when the tendon would lengthen again.
+pub fn event_indicators(
+    theta_dot: f64,
+    geometry: &[Geometry; 2],
+    muscles: &[MuscleVariables; 2],
+    p: &Params,
+    mode: u8,
+) -> [f64; 2] {
+    Muscle::ALL.map(|m| {
+        let i = m.index();
+        let mp = p.muscle(m);
+        let v = &muscles[i];
+        let rate = (geometry[i].path_slope * theta_dot - v.fiber_velocity) / mp.max_velocity;
+        if mode & slack_bit(m) != 0 {
+            rate
+        } else {
+            tendon::strain(v.tendon_length, mp.tendon_slack_length).max(rate)
+        }
+    })
+}
+
 /// dFt/dt = Kt(Ft) dlt/dt, (3.15) with (3.22).
 fn tendon_force_rate(p: &Params, muscle: Muscle, force: f64, length_rate: f64) -> f64 {
     let mp = p.muscle(muscle);
@@ -523,6 +550,59 @@ pub struct ForearmSystem<'a, F> {
     pub formulation: F,
 }
 
+impl<F> ForearmSystem<'_, F> {
+    /// The slack guard's [`event_indicators`] at `x` in `mode`.
+    pub fn event_indicators<const N: usize>(&self, x: &[f64; N], mode: u8) -> [f64; 2]
+    where
+        F: Formulation<N>,
+    {
+        let geometry = geometries(x[0]);
+        let muscles = F::muscles(self.params, &geometry, x);
+        event_indicators(x[1], &geometry, &muscles, self.params, mode)
+    }
+
+    /// The mode to integrate from at `x`, coming from `mode`, for an importer's solver that
+    /// only sees sign changes: [`slack_mode`], except for a tendon whose indicator is exactly
+    /// 0 (at its slack length and at rest, the Chapter V start). There the motion decides:
+    /// slack when the tendon length rate, or else its own rate
+    /// d²lt/dt² = d²ltm/dθ² θ̇² + dltm/dθ θ̈ − l̈m, is negative, so that a tendon about to
+    /// shorten does not start taut into compression (a sign change from exactly 0 is no
+    /// crossing for a root finder).
+    pub fn settled_mode<const N: usize>(&self, x: &[f64; N], mode: u8) -> u8
+    where
+        F: Formulation<N>,
+    {
+        let geometry = geometries(x[0]);
+        let muscles = F::muscles(self.params, &geometry, x);
+        let next = slack_mode(x[1], &geometry, &muscles, self.params, mode);
+        let indicators = event_indicators(x[1], &geometry, &muscles, self.params, mode);
+        let r = rates(
+            self.params,
+            x[0],
+            x[1],
+            &geometry,
+            &muscles,
+            &self.inputs,
+            0,
+        );
+        Muscle::ALL.iter().fold(next, |settled, &m| {
+            let i = m.index();
+            if indicators[i] != 0.0 {
+                return settled;
+            }
+            let rate = r.path_rate[i] - muscles[i].fiber_velocity;
+            let acceleration = geometry[i].path_curvature * x[1] * x[1]
+                + geometry[i].path_slope * r.velocity_rate
+                - r.fiber_acceleration[i];
+            if rate < 0.0 || (rate == 0.0 && acceleration < 0.0) {
+                settled | slack_bit(m)
+            } else {
+                settled & !slack_bit(m)
+            }
+        })
+    }
+}
+
 impl<const N: usize, F: Formulation<N>> OdeSystem<N> for ForearmSystem<'_, F> {
     fn derivative(&self, _t: f64, x: &[f64; N], mode: u8) -> [f64; N] {
         let geometry = geometries(x[0]);
@@ -567,6 +647,110 @@ mod tests {
         ] {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
         }
+    }
+
+    /// A state drawn from a small linear congruential generator: angles over the range,
+    /// tendons from compressed to stretched, both signs of every velocity.
+    fn random_states(p: &Params, n: usize) -> Vec<[f64; 8]> {
+        let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut uniform = move |lo: f64, hi: f64| {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        (0..n)
+            .map(|_| {
+                let fo = [p.biceps.max_isometric_force, p.triceps.max_isometric_force];
+                [
+                    uniform(-0.9, 1.5),
+                    uniform(-3.0, 3.0),
+                    uniform(-0.02, 0.3) * fo[0],
+                    uniform(-0.02, 0.3) * fo[1],
+                    uniform(-0.3, 0.3),
+                    uniform(-0.3, 0.3),
+                    uniform(0.0, 1.0),
+                    uniform(0.0, 1.0),
+                ]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn event_indicators_are_negative_exactly_where_slack_mode_says_slack() {
+        let p = Params::default();
+        let system = ForearmSystem {
+            params: &p,
+            inputs: Inputs::default(),
+            formulation: ForceVelocity,
+        };
+        let mut slack_seen = [0; 2];
+        for x in random_states(&p, 4000) {
+            let g = geometries(x[0]);
+            let muscles = ForceVelocity::muscles(&p, &g, &x);
+            for mode in 0..4 {
+                let next = slack_mode(x[1], &g, &muscles, &p, mode);
+                let z = system.event_indicators(&x, mode);
+                for m in Muscle::ALL {
+                    let i = m.index();
+                    assert_eq!(
+                        z[i] < 0.0,
+                        next & slack_bit(m) != 0,
+                        "{} at {x:?} in mode {mode}: indicator {}",
+                        m.name(),
+                        z[i]
+                    );
+                    slack_seen[i] += usize::from(z[i] < 0.0);
+                }
+                // Off the boundary the settled mode is the guard's.
+                assert_eq!(system.settled_mode(&x, mode), next);
+            }
+        }
+        // Both signs occur for both tendons: the comparison is not vacuous.
+        assert!(
+            slack_seen.iter().all(|&n| n > 1000 && n < 15000),
+            "{slack_seen:?}"
+        );
+    }
+
+    #[test]
+    fn event_indicators_are_continuous_across_the_guard() {
+        // Taut: max(ε, v) moves by at most the step in ε or v; at ε = v = 0 it is 0.
+        let p = Params::default();
+        let s = PhysicalState::at_rest_slack(&p, 0.0);
+        let system = ForearmSystem {
+            params: &p,
+            inputs: Inputs::default(),
+            formulation: ForceVelocity,
+        };
+        let x = ForceVelocity::state(&s);
+        assert_eq!(system.event_indicators(&x, 0), [0.0, 0.0]);
+        let mut nudged = x;
+        nudged[4] = 1e-9;
+        let z = system.event_indicators(&nudged, 3);
+        assert!((z[0] + 1e-9 / p.biceps.max_velocity).abs() < 1e-20, "{z:?}");
+    }
+
+    #[test]
+    fn a_tendon_at_rest_at_slack_length_starts_in_the_mode_its_motion_leads_to() {
+        // Chapter V, passive: at θ = 0 the forearm falls (θ̈ > 0), the biceps path lengthens
+        // and the triceps path shortens: the triceps starts slack, the biceps taut.
+        let p = Params::default();
+        let system = ForearmSystem {
+            params: &p,
+            inputs: Inputs::default(),
+            formulation: ForceVelocity,
+        };
+        let x = ForceVelocity::state(&PhysicalState::at_rest_slack(&p, 0.0));
+        assert_eq!(system.settled_mode(&x, 0), slack_bit(Muscle::Triceps));
+        // Hanging at π/2 the passive joint moment lifts it and the biceps path shortens, but
+        // more slowly than the stretched biceps fibre's passive force pulls the fibre in:
+        // the tendon lengthens and both start taut.
+        let x = ForceVelocity::state(&PhysicalState::at_rest_slack(
+            &p,
+            std::f64::consts::FRAC_PI_2,
+        ));
+        assert_eq!(system.settled_mode(&x, 0), 0);
     }
 
     #[test]

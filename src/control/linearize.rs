@@ -87,6 +87,40 @@ pub fn jacobians(p: &Params, x: &[f64; 8], u: [f64; 2], mode: u8) -> (StateMatri
     (a, b)
 }
 
+/// ∂/∂x of the physical outputs at a force–velocity state, 12 × 8, rows in the order of
+/// [`crate::plant::Outputs::NAMES`]: θ, θ̇, a1, a2, Ft1, Ft2, lm1, lm2, l̇m1, l̇m2, εt1, εt2.
+pub type PhysicalOutputMatrix = SMatrix<f64, 12, 8>;
+
+/// The physical outputs' Jacobian at `x`. All are states but the fibre lengths
+/// lm = ltm(θ) − lt(Ft) (5.15), with ∂lm/∂θ = dltm/dθ and ∂lm/∂Ft = −1/Kt(Ft) (3.22), and
+/// the strains εt = (lt(Ft) − lts)/lts, with ∂εt/∂Ft = 1/(lts Kt(Ft)). The slack mode does
+/// not enter: it changes rates, not these maps.
+pub fn physical_output_jacobian(p: &Params, x: &[f64; 8]) -> PhysicalOutputMatrix {
+    let mut j = PhysicalOutputMatrix::zeros();
+    j[(0, 0)] = 1.0;
+    j[(1, 1)] = 1.0;
+    for m in Muscle::ALL {
+        let i = m.index();
+        let mp = p.muscle(m);
+        let kt = tendon::stiffness(x[2 + i], mp.tendon_slack_length, mp.max_isometric_force);
+        j[(2 + i, 6 + i)] = 1.0;
+        j[(4 + i, 2 + i)] = 1.0;
+        j[(6 + i, 0)] = geometry(m, x[0]).path_slope;
+        j[(6 + i, 2 + i)] = -1.0 / kt;
+        j[(8 + i, 4 + i)] = 1.0;
+        j[(10 + i, 2 + i)] = 1.0 / (mp.tendon_slack_length * kt);
+    }
+    j
+}
+
+/// ∂f/∂(external moment): the moment enters (4.15) beside the muscles' (J θ̈ = … + M), so
+/// only ∂θ̈/∂M = 1/J is non-zero.
+pub fn external_moment_column(p: &Params) -> SMatrix<f64, 8, 1> {
+    let mut column = SMatrix::<f64, 8, 1>::zeros();
+    column[1] = 1.0 / inertia(p);
+    column
+}
+
 /// The linear model at an operating point: ż = A z + B v, y = C z.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Linearization {
@@ -224,6 +258,84 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_output_jacobian_and_the_moment_column_match_central_differences() {
+        let p = Params::default();
+        let c = output_matrix(&p);
+        let outputs = |x: &[f64; 8]| {
+            let s = ForceVelocity::physical(&p, x);
+            let values = crate::plant::Outputs::new(&p, &c, s).values(0);
+            let mut v = [0.0; 12];
+            v.copy_from_slice(&values[..12]);
+            v
+        };
+        let nominal = ForceVelocity::nominal(&p);
+        // Exponential and linear tendon branches, both signs of the angle.
+        for forces in [[48.8, 0.0058], [300.0, 40.0], [1500.0, 5.0]] {
+            for angle in [-0.6, 0.0, 0.4] {
+                let s = PhysicalState::from_tendon_forces(
+                    &p,
+                    angle,
+                    0.3,
+                    forces,
+                    [0.02, -0.01],
+                    [0.2, 0.1],
+                );
+                let x = state_vector(&s);
+                let analytic = physical_output_jacobian(&p, &x);
+                for k in 0..8 {
+                    let h = 1e-6 * nominal[k];
+                    let (mut plus, mut minus) = (x, x);
+                    plus[k] += h;
+                    minus[k] -= h;
+                    let (fp, fm) = (outputs(&plus), outputs(&minus));
+                    for i in 0..12 {
+                        let fd = (fp[i] - fm[i]) / (2.0 * h);
+                        let an = analytic[(i, k)];
+                        let scale = analytic.row(i).abs().max().max(1e-12);
+                        assert!(
+                            (an - fd).abs() <= 1e-6 * scale,
+                            "output {} / state {}: analytic {an} vs finite difference {fd}",
+                            crate::plant::Outputs::NAMES[i],
+                            ForceVelocity::STATE_NAMES[k]
+                        );
+                    }
+                }
+            }
+        }
+        // The moment column against a difference of the right-hand side in the moment.
+        let x = state_vector(&PhysicalState::from_tendon_forces(
+            &p,
+            0.2,
+            0.1,
+            [100.0, 10.0],
+            [0.0; 2],
+            [0.1; 2],
+        ));
+        let f = |moment: f64| {
+            ForearmSystem {
+                params: &p,
+                inputs: Inputs {
+                    excitation: [0.1, 0.0],
+                    external_moment: moment,
+                },
+                formulation: ForceVelocity,
+            }
+            .derivative(0.0, &x, 0)
+        };
+        let (fp, fm) = (f(1e-3), f(-1e-3));
+        let column = external_moment_column(&p);
+        for i in 0..8 {
+            let fd = (fp[i] - fm[i]) / 2e-3;
+            assert!(
+                (column[i] - fd).abs() <= 1e-9 * column[1],
+                "row {i}: {} vs {fd}",
+                column[i]
+            );
+        }
+        assert!(column[1] > 0.0);
     }
 
     #[test]
