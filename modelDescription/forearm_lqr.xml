@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Forearm LQR controller" description="LQR feedback of the forearm plant's proprioceptor signals onto its biceps and triceps excitations, u = un − K (C⁻¹y − xn), designed at the operating point" version="0.1.0" instantiationToken="{c2d8e4a6-3b1f-4f7d-8e25-9a0b7c6d5e43}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="forearm_lqr" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <CoSimulation modelIdentifier="forearm_lqr" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Forearm plant" description="Human forearm about the elbow driven by lumped biceps and triceps Hill-type musculotendon actuators with compliant tendons, muscle mass and activation dynamics; outputs the proprioceptor signals y = C x" version="0.1.0" instantiationToken="{5a3f2c1e-7b4d-4e8a-9c2f-3d1b6e8f0a71}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="forearm_plant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <ModelExchange modelIdentifier="forearm_plant" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
+  <CoSimulation modelIdentifier="forearm_plant" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -24,14 +25,23 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
-    </Unit>
-    <Unit name="m/s2">
-      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="kg/s">
       <BaseUnit kg="1" s="-1"/>
@@ -46,9 +56,12 @@
     <Float64Type name="Force" unit="N"/>
     <Float64Type name="Length" unit="m"/>
     <Float64Type name="Velocity" unit="m/s"/>
+    <Float64Type name="AngularAcceleration" unit="rad/s2"/>
+    <Float64Type name="ForceRate" unit="N/s"/>
+    <Float64Type name="Acceleration" unit="m/s2"/>
+    <Float64Type name="Rate" unit="1/s"/>
     <Float64Type name="Mass" unit="kg"/>
     <Float64Type name="MomentOfInertia" unit="kg.m2"/>
-    <Float64Type name="Acceleration" unit="m/s2"/>
     <Float64Type name="TranslationalDampingConstant" unit="kg/s"/>
     <EnumerationType name="Formulation" description="State formulation of Chapter V">
       <Item name="full" value="1" description="10 states: θ, θ̇, Ft, lm, l̇m, a (5.3)"/>
@@ -103,6 +116,16 @@
     <Float64 name="triceps.fiber_velocity" valueReference="30" description="Fibre velocity l̇m2 of the triceps, negative when shortening (3.26)" causality="output" variability="continuous" initial="calculated" declaredType="Velocity"/>
     <Float64 name="biceps.tendon_strain" valueReference="31" description="Tendon strain εt1 = (lt1 − lts1)/lts1 of the biceps group; 0.1 is the rupture limit" causality="output" variability="continuous" initial="calculated" declaredType="Dimensionless"/>
     <Float64 name="triceps.tendon_strain" valueReference="32" description="Tendon strain εt2 = (lt2 − lts2)/lts2 of the triceps; 0.1 is the rupture limit" causality="output" variability="continuous" initial="calculated" declaredType="Dimensionless"/>
+    <Float64 name="der(elbow.angle)" valueReference="40" description="dθ/dt = θ̇" causality="local" variability="continuous" initial="calculated" declaredType="AngularVelocity" derivative="21"/>
+    <Float64 name="der(elbow.velocity)" valueReference="41" description="d²θ/dt², the limb's equation of motion (4.15)" causality="local" variability="continuous" initial="calculated" declaredType="AngularAcceleration" derivative="22"/>
+    <Float64 name="der(biceps.tendon_force)" valueReference="42" description="dFt1/dt = Kt(Ft1) dlt1/dt (3.15), 0 while the tendon is slack" causality="local" variability="continuous" initial="calculated" declaredType="ForceRate" derivative="25"/>
+    <Float64 name="der(triceps.tendon_force)" valueReference="43" description="dFt2/dt = Kt(Ft2) dlt2/dt (3.15), 0 while the tendon is slack" causality="local" variability="continuous" initial="calculated" declaredType="ForceRate" derivative="26"/>
+    <Float64 name="der(biceps.fiber_velocity)" valueReference="44" description="d²lm1/dt² = (Ft1 − Fm1)/Mm1 (3.26)" causality="local" variability="continuous" initial="calculated" declaredType="Acceleration" derivative="29"/>
+    <Float64 name="der(triceps.fiber_velocity)" valueReference="45" description="d²lm2/dt² = (Ft2 − Fm2)/Mm2 (3.26)" causality="local" variability="continuous" initial="calculated" declaredType="Acceleration" derivative="30"/>
+    <Float64 name="der(biceps.activation)" valueReference="46" description="da1/dt, activation dynamics (3.3)" causality="local" variability="continuous" initial="calculated" declaredType="Rate" derivative="23"/>
+    <Float64 name="der(triceps.activation)" valueReference="47" description="da2/dt, activation dynamics (3.3)" causality="local" variability="continuous" initial="calculated" declaredType="Rate" derivative="24"/>
+    <Float64 name="biceps.tendon_guard" valueReference="50" description="Event indicator of the biceps tendon's slack mode, negative for slack: max(εt1, v1) while taut, v1 while slack, v1 = (dltm1/dθ θ̇ − l̇m1)/vmax1" causality="local" variability="continuous" initial="calculated" declaredType="Dimensionless"/>
+    <Float64 name="triceps.tendon_guard" valueReference="51" description="Event indicator of the triceps tendon's slack mode, negative for slack: max(εt2, v2) while taut, v2 while slack, v2 = (dltm2/dθ θ̇ − l̇m2)/vmax2" causality="local" variability="continuous" initial="calculated" declaredType="Dimensionless"/>
     <Float64 name="forearm.mass" valueReference="100" description="Forearm mass m (Table 5.1)" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="0.0" max="50.0" start="1.43"/>
     <Float64 name="forearm.length" valueReference="101" description="Forearm length l, elbow to hand (Table 5.1)" causality="parameter" variability="fixed" initial="exact" declaredType="Length" min="0.0" max="2.0" start="0.333"/>
     <Float64 name="forearm.com_from_distal" valueReference="102" description="Distance c of the forearm's centre of mass from its distal end (Table 5.1)" causality="parameter" variability="fixed" initial="exact" declaredType="Length" min="0.0" max="2.0" start="0.165"/>
@@ -145,26 +168,34 @@
     <Float64 name="holding.u2" valueReference="401" description="Triceps excitation that holds the initial equilibrium (always 0: the biceps holds it)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless" min="0.0" max="1.0"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies=""/>
-    <Output valueReference="23" dependencies=""/>
-    <Output valueReference="24" dependencies=""/>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies=""/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="31" dependencies=""/>
-    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="11" dependencies="21" dependenciesKind="dependent"/>
+    <Output valueReference="12" dependencies="22" dependenciesKind="dependent"/>
+    <Output valueReference="13" dependencies="25" dependenciesKind="dependent"/>
+    <Output valueReference="14" dependencies="26" dependenciesKind="dependent"/>
+    <Output valueReference="15" dependencies="21 25 29" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="16" dependencies="21 26 30" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="17" dependencies="23" dependenciesKind="dependent"/>
+    <Output valueReference="18" dependencies="24" dependenciesKind="dependent"/>
+    <Output valueReference="21" dependencies="21" dependenciesKind="dependent"/>
+    <Output valueReference="22" dependencies="22" dependenciesKind="dependent"/>
+    <Output valueReference="23" dependencies="23" dependenciesKind="dependent"/>
+    <Output valueReference="24" dependencies="24" dependenciesKind="dependent"/>
+    <Output valueReference="25" dependencies="25" dependenciesKind="dependent"/>
+    <Output valueReference="26" dependencies="26" dependenciesKind="dependent"/>
+    <Output valueReference="27" dependencies="21 25" dependenciesKind="dependent dependent"/>
+    <Output valueReference="28" dependencies="21 26" dependenciesKind="dependent dependent"/>
+    <Output valueReference="29" dependencies="29" dependenciesKind="dependent"/>
+    <Output valueReference="30" dependencies="30" dependenciesKind="dependent"/>
+    <Output valueReference="31" dependencies="25" dependenciesKind="dependent"/>
+    <Output valueReference="32" dependencies="26" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="40" dependencies="22" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="41" dependencies="3 21 22 25 26" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="42" dependencies="21 22 25 29" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="43" dependencies="21 22 26 30" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="44" dependencies="21 23 25 29" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="45" dependencies="21 24 26 30" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="46" dependencies="1 23" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="47" dependencies="2 24" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="11" dependencies="300 310" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="12" dependencies="300 311" dependenciesKind="dependent dependent"/>
     <InitialUnknown valueReference="13" dependencies="100 101 102 104 105 111 112 115 121 122 125 200 201 300 310 312 313 314 315 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -185,7 +216,17 @@
     <InitialUnknown valueReference="30" dependencies="300 316 317" dependenciesKind="dependent dependent dependent"/>
     <InitialUnknown valueReference="31" dependencies="100 101 102 104 105 111 112 115 121 122 125 200 201 300 310 312 313 314 315 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="32" dependencies="100 101 102 104 105 111 112 115 121 122 125 200 201 300 310 312 313 314 315 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="40" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="41" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="42" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="43" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="44" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="45" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="46" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="47" dependencies="1 2 3 100 101 102 103 104 105 110 111 112 113 114 115 116 117 120 121 122 123 124 125 126 127 200 201 202 300 310 311 312 313 314 315 316 317 318 319" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="400" dependencies="100 101 102 104 105 111 112 115 117 121 122 125 201 300 310" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="401" dependencies=""/>
+    <EventIndicator valueReference="50" dependencies="21 22 25 29" dependenciesKind="dependent dependent dependent dependent"/>
+    <EventIndicator valueReference="51" dependencies="21 22 26 30" dependenciesKind="dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

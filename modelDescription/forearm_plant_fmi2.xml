@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Forearm plant" guid="{5a3f2c1e-7b4d-4e8a-9c2f-3d1b6e8f0a71}" description="Human forearm about the elbow driven by lumped biceps and triceps Hill-type musculotendon actuators with compliant tendons, muscle mass and activation dynamics; outputs the proprioceptor signals y = C x" version="0.1.0" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="forearm_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Forearm plant" guid="{5a3f2c1e-7b4d-4e8a-9c2f-3d1b6e8f0a71}" description="Human forearm about the elbow driven by lumped biceps and triceps Hill-type musculotendon actuators with compliant tendons, muscle mass and activation dynamics; outputs the proprioceptor signals y = C x" version="0.1.0" generationTool="forearm (cargo xtask)" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="forearm_plant" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="forearm_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -24,14 +25,23 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
-    </Unit>
-    <Unit name="m/s2">
-      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="kg/s">
       <BaseUnit kg="1" s="-1"/>
@@ -62,14 +72,23 @@
     <SimpleType name="Velocity">
       <Real quantity="Velocity" unit="m/s"/>
     </SimpleType>
+    <SimpleType name="AngularAcceleration">
+      <Real quantity="AngularAcceleration" unit="rad/s2"/>
+    </SimpleType>
+    <SimpleType name="ForceRate">
+      <Real quantity="ForceRate" unit="N/s"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+    <SimpleType name="Rate">
+      <Real quantity="Rate" unit="1/s"/>
+    </SimpleType>
     <SimpleType name="Mass">
       <Real quantity="Mass" unit="kg"/>
     </SimpleType>
     <SimpleType name="MomentOfInertia">
       <Real quantity="MomentOfInertia" unit="kg.m2"/>
-    </SimpleType>
-    <SimpleType name="Acceleration">
-      <Real quantity="Acceleration" unit="m/s2"/>
     </SimpleType>
     <SimpleType name="TranslationalDampingConstant">
       <Real quantity="TranslationalDampingConstant" unit="kg/s"/>
@@ -181,6 +200,36 @@
       <Real declaredType="Dimensionless"/>
     </ScalarVariable>
     <ScalarVariable name="triceps.tendon_strain" valueReference="32" description="Tendon strain εt2 = (lt2 − lts2)/lts2 of the triceps; 0.1 is the rupture limit" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Dimensionless"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(elbow.angle)" valueReference="40" description="dθ/dt = θ̇" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(elbow.velocity)" valueReference="41" description="d²θ/dt², the limb's equation of motion (4.15)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="AngularAcceleration" derivative="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(biceps.tendon_force)" valueReference="42" description="dFt1/dt = Kt(Ft1) dlt1/dt (3.15), 0 while the tendon is slack" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="ForceRate" derivative="17"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(triceps.tendon_force)" valueReference="43" description="dFt2/dt = Kt(Ft2) dlt2/dt (3.15), 0 while the tendon is slack" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="ForceRate" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(biceps.fiber_velocity)" valueReference="44" description="d²lm1/dt² = (Ft1 − Fm1)/Mm1 (3.26)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" derivative="21"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(triceps.fiber_velocity)" valueReference="45" description="d²lm2/dt² = (Ft2 − Fm2)/Mm2 (3.26)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" derivative="22"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(biceps.activation)" valueReference="46" description="da1/dt, activation dynamics (3.3)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Rate" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(triceps.activation)" valueReference="47" description="da2/dt, activation dynamics (3.3)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Rate" derivative="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="biceps.tendon_guard" valueReference="50" description="Event indicator of the biceps tendon's slack mode, negative for slack: max(εt1, v1) while taut, v1 while slack, v1 = (dltm1/dθ θ̇ − l̇m1)/vmax1" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Dimensionless"/>
+    </ScalarVariable>
+    <ScalarVariable name="triceps.tendon_guard" valueReference="51" description="Event indicator of the triceps tendon's slack mode, negative for slack: max(εt2, v2) while taut, v2 while slack, v2 = (dltm2/dθ θ̇ − l̇m2)/vmax2" causality="local" variability="continuous" initial="calculated">
       <Real declaredType="Dimensionless"/>
     </ScalarVariable>
     <ScalarVariable name="forearm.mass" valueReference="100" description="Forearm mass m (Table 5.1)" causality="parameter" variability="fixed" initial="exact">
@@ -306,50 +355,68 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
+      <Unknown index="5" dependencies="13" dependenciesKind="dependent"/>
+      <Unknown index="6" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="7" dependencies="17" dependenciesKind="dependent"/>
+      <Unknown index="8" dependencies="18" dependenciesKind="dependent"/>
+      <Unknown index="9" dependencies="13 17 21" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="10" dependencies="13 18 22" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="11" dependencies="15" dependenciesKind="dependent"/>
+      <Unknown index="12" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="13" dependencies="13" dependenciesKind="dependent"/>
+      <Unknown index="14" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="15" dependencies="15" dependenciesKind="dependent"/>
+      <Unknown index="16" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="17" dependencies="17" dependenciesKind="dependent"/>
+      <Unknown index="18" dependencies="18" dependenciesKind="dependent"/>
+      <Unknown index="19" dependencies="13 17" dependenciesKind="dependent dependent"/>
+      <Unknown index="20" dependencies="13 18" dependenciesKind="dependent dependent"/>
+      <Unknown index="21" dependencies="21" dependenciesKind="dependent"/>
+      <Unknown index="22" dependencies="22" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies="17" dependenciesKind="dependent"/>
+      <Unknown index="24" dependencies="18" dependenciesKind="dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="25" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="4 13 14 17 18" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="13 14 17 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="13 14 18 22" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="13 15 17 21" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="13 16 18 22" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="2 15" dependenciesKind="dependent dependent"/>
+      <Unknown index="32" dependencies="3 16" dependenciesKind="dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="52 53" dependenciesKind="dependent dependent"/>
-      <Unknown index="6" dependencies="52 54" dependenciesKind="dependent dependent"/>
-      <Unknown index="7" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="9" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 59 60 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="10" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 59 60 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="11" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="12" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="13" dependencies="52 53" dependenciesKind="dependent dependent"/>
-      <Unknown index="14" dependencies="52 54" dependenciesKind="dependent dependent"/>
-      <Unknown index="15" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="16" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="17" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="18" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="19" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="20" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="21" dependencies="52 59 60" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="22" dependencies="52 59 60" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="23" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="24" dependencies="25 26 27 29 30 32 33 36 40 41 44 47 48 52 53 55 56 57 58 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="25 26 27 29 30 32 33 36 38 40 41 44 48 52 53" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="5" dependencies="62 63" dependenciesKind="dependent dependent"/>
+      <Unknown index="6" dependencies="62 64" dependenciesKind="dependent dependent"/>
+      <Unknown index="7" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="10" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="11" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="12" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="62 63" dependenciesKind="dependent dependent"/>
+      <Unknown index="14" dependencies="62 64" dependenciesKind="dependent dependent"/>
+      <Unknown index="15" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="62 69 70" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="22" dependencies="62 69 70" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="23" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="35 36 37 39 40 42 43 46 50 51 54 57 58 62 63 65 66 67 68 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="2 3 4 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 62 63 64 65 66 67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="35 36 37 39 40 42 43 46 48 50 51 54 58 62 63" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

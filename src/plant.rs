@@ -292,6 +292,11 @@ impl<const N: usize, F: Formulation<N>> Plant<N, F> {
             .map_err(PlantError::Integration)
     }
 
+    /// Replaces the state and mode at `t` (Model Exchange: the importer integrates).
+    pub fn set_state(&mut self, t: f64, x: [f64; N], mode: u8) {
+        self.integrator.reset(t, x, mode);
+    }
+
     /// The physical state now.
     pub fn physical_state(&self) -> PhysicalState {
         F::physical(&self.params, self.integrator.state())
@@ -388,6 +393,18 @@ impl AnyPlant {
 
     pub fn time(&self) -> f64 {
         dispatch!(self, p => p.time())
+    }
+
+    pub fn params(&self) -> &Params {
+        dispatch!(self, p => p.params())
+    }
+
+    /// The force–velocity plant, the one of Model Exchange.
+    pub fn force_velocity_mut(&mut self) -> Option<&mut Plant<8, ForceVelocity>> {
+        match self {
+            Self::ForceVelocity(p) => Some(p),
+            _ => None,
+        }
     }
 
     /// The integrator's slack bits (see [`crate::formulation::slack_bit`]).

@@ -217,7 +217,7 @@ pub unsafe fn set_debug_logging<M: Model, S: Sink>(
 pub unsafe fn no_variables_of_type<M: Model, S: Sink>(
     instance: *mut c_void,
     function: &str,
-    allowed: u8,
+    allowed: u16,
     n_value_references: usize,
     value_references: *const u32,
 ) -> Status {

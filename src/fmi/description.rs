@@ -10,6 +10,9 @@ pub enum Causality {
     CalculatedParameter,
     Input,
     Output,
+    /// Computed from the state but not published as an output: the state derivatives and
+    /// the event indicators.
+    Local,
 }
 
 /// An FMI 3 variability.
@@ -152,6 +155,19 @@ pub struct Description {
     /// Variables computed during initialisation and the parameters they depend on.
     pub initial_unknowns: &'static [(u32, &'static [u32])],
     pub default_experiment: (f64, f64, f64),
+    /// The Model Exchange interface, with directional derivatives in both interfaces; None:
+    /// co-simulation only.
+    pub model_exchange: Option<&'static ModelExchange>,
+}
+
+/// What the model description says about a Model Exchange interface.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelExchange {
+    /// The continuous states in order: (derivative, state, the knowns the derivative
+    /// depends on), by value reference.
+    pub derivatives: &'static [(u32, u32, &'static [u32])],
+    /// The event indicators in order, with the states they depend on.
+    pub event_indicators: &'static [(u32, &'static [u32])],
 }
 
 /// Log categories every FMU of this project offers, with their descriptions.
@@ -212,6 +228,15 @@ impl Description {
     /// The variable with value reference `vr`.
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
         self.variables.iter().find(|v| v.value_reference == vr)
+    }
+
+    /// The state whose derivative the variable `vr` is, if it is one.
+    pub fn derivative_of(&self, vr: u32) -> Option<u32> {
+        self.model_exchange?
+            .derivatives
+            .iter()
+            .find(|(derivative, ..)| *derivative == vr)
+            .map(|(_, state, _)| *state)
     }
 
     /// The variable called `name`.
@@ -277,15 +302,29 @@ impl Description {
         let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
         let _ = writeln!(
             x,
-            r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" version="{}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured">"#,
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" version="{}" generationTool="forearm (cargo xtask)" variableNamingConvention="structured"{}>"#,
             e(self.model_name),
             e(self.instantiation_token),
             e(self.description),
             e(self.version),
+            self.model_exchange
+                .map(|me| format!(
+                    r#" numberOfEventIndicators="{}""#,
+                    me.event_indicators.len()
+                ))
+                .unwrap_or_default(),
         );
+        let derivatives = self.model_exchange.is_some();
+        if derivatives {
+            let _ = writeln!(
+                x,
+                r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>"#,
+                e(self.model_identifier)
+            );
+        }
         let _ = writeln!(
             x,
-            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="{derivatives}"/>"#,
             e(self.model_identifier)
         );
         self.unit_definitions(&mut x);
@@ -324,7 +363,8 @@ impl Description {
         self.log_categories_and_default_experiment(&mut x, "fmi2");
         let _ = writeln!(x, "  <ModelVariables>");
         for v in self.variables {
-            x.push_str(&fmi2_variable_xml(v));
+            let derivative = self.derivative_of(v.value_reference).map(|s| self.index(s));
+            x.push_str(&fmi2_variable_xml(v, derivative));
         }
         let _ = writeln!(x, "  </ModelVariables>");
         let _ = writeln!(x, "  <ModelStructure>");
@@ -333,6 +373,13 @@ impl Description {
             let _ = writeln!(x, "      {}", self.fmi2_unknown(*vr, dependencies));
         }
         let _ = writeln!(x, "    </Outputs>");
+        if let Some(me) = self.model_exchange {
+            let _ = writeln!(x, "    <Derivatives>");
+            for (derivative, _, dependencies) in me.derivatives {
+                let _ = writeln!(x, "      {}", self.fmi2_unknown(*derivative, dependencies));
+            }
+            let _ = writeln!(x, "    </Derivatives>");
+        }
         let _ = writeln!(x, "    <InitialUnknowns>");
         let mut initial_unknowns = self.initial_unknowns.to_vec();
         initial_unknowns.sort_by_key(|(vr, _)| self.index(*vr));
@@ -384,9 +431,17 @@ impl Description {
             e(self.version),
             e(self.instantiation_token),
         );
+        let derivatives = self.model_exchange.is_some();
+        if derivatives {
+            let _ = writeln!(
+                x,
+                r#"  <ModelExchange modelIdentifier="{}" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>"#,
+                e(self.model_identifier)
+            );
+        }
         let _ = writeln!(
             x,
-            r#"  <CoSimulation modelIdentifier="{}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
+            r#"  <CoSimulation modelIdentifier="{}" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="{derivatives}" providesAdjointDerivatives="{derivatives}" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>"#,
             e(self.model_identifier)
         );
         self.unit_definitions(&mut x);
@@ -421,15 +476,29 @@ impl Description {
         self.log_categories_and_default_experiment(&mut x, "fmi3");
         let _ = writeln!(x, "  <ModelVariables>");
         for v in self.variables {
-            x.push_str(&variable_xml(v));
+            x.push_str(&variable_xml(v, self.derivative_of(v.value_reference)));
         }
         let _ = writeln!(x, "  </ModelVariables>");
         let _ = writeln!(x, "  <ModelStructure>");
         for (vr, dependencies) in self.outputs {
             let _ = writeln!(x, "    {}", unknown("Output", *vr, dependencies));
         }
+        if let Some(me) = self.model_exchange {
+            for (derivative, _, dependencies) in me.derivatives {
+                let _ = writeln!(
+                    x,
+                    "    {}",
+                    unknown("ContinuousStateDerivative", *derivative, dependencies)
+                );
+            }
+        }
         for (vr, dependencies) in self.initial_unknowns {
             let _ = writeln!(x, "    {}", unknown("InitialUnknown", *vr, dependencies));
+        }
+        if let Some(me) = self.model_exchange {
+            for (vr, dependencies) in me.event_indicators {
+                let _ = writeln!(x, "    {}", unknown("EventIndicator", *vr, dependencies));
+            }
         }
         let _ = writeln!(x, "  </ModelStructure>");
         let _ = writeln!(x, "</fmiModelDescription>");
@@ -450,7 +519,8 @@ fn unknown(element: &str, vr: u32, dependencies: &[u32]) -> String {
     )
 }
 
-fn variable_xml(v: &Variable) -> String {
+/// An FMI 3 variable; `derivative`: the state it is the derivative of.
+fn variable_xml(v: &Variable, derivative: Option<u32>) -> String {
     let e = xml_escape;
     let mut attributes = format!(
         r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
@@ -471,6 +541,9 @@ fn variable_xml(v: &Variable) -> String {
             max,
         } => {
             let _ = write!(attributes, r#" declaredType="{}""#, e(quantity.name));
+            if let Some(state) = derivative {
+                let _ = write!(attributes, r#" derivative="{state}""#);
+            }
             for (name, value) in [("min", min), ("max", max), ("start", start)] {
                 if let Some(value) = value {
                     let _ = write!(attributes, r#" {name}="{}""#, number(value));
@@ -492,7 +565,8 @@ fn variable_xml(v: &Variable) -> String {
 /// and initial values all exist in FMI 2.0 with the same meaning (2.2.7: the independent
 /// variable without start, parameters exact, calculated parameters and outputs calculated,
 /// inputs with a start and no initial); Float64 is Real, an Enumeration keeps its type.
-fn fmi2_variable_xml(v: &Variable) -> String {
+/// `derivative`: the index of the state it is the derivative of.
+fn fmi2_variable_xml(v: &Variable, derivative: Option<usize>) -> String {
     let e = xml_escape;
     let mut x = format!(
         r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}""#,
@@ -514,6 +588,9 @@ fn fmi2_variable_xml(v: &Variable) -> String {
             max,
         } => {
             let _ = write!(x, r#"      <Real declaredType="{}""#, e(quantity.name));
+            if let Some(state) = derivative {
+                let _ = write!(x, r#" derivative="{state}""#);
+            }
             for (name, value) in [("min", min), ("max", max), ("start", start)] {
                 if let Some(value) = value {
                     let _ = write!(x, r#" {name}="{}""#, number(value));
@@ -543,6 +620,7 @@ fn causality_name(causality: Causality) -> &'static str {
         Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 

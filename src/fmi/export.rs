@@ -6,7 +6,7 @@
 
 use super::Model;
 use super::boundary::{self, c_string, run, slice, slice_mut, text};
-use super::instance::{Instance, Sink, State, Status, Version};
+use super::instance::{Instance, Interface, Sink, State, Status, Version};
 use fmi_sys::fmi3::*;
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -115,7 +115,47 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// fmi3InstantiateModelExchange and fmi3InstantiateScheduledExecution: not provided.
+/// fmi3InstantiateModelExchange: an instance for an importer that integrates the model
+/// itself (an FMU without a ModelExchange element refuses it with a message).
+///
+/// # Safety
+/// Pointers are null or valid as the standard requires.
+pub unsafe fn instantiate_model_exchange<M: Model>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let callback = Callback {
+        environment: instance_environment,
+        log: log_message,
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: as this function's contract.
+        let (name, token) = unsafe { (text(instance_name), text(instantiation_token)) };
+        let (Some(name), Some(token)) = (name, token) else {
+            callback.emit(
+                Status::Error,
+                "logStatusError",
+                "fmi3InstantiateModelExchange",
+                "instanceName and instantiationToken must be UTF-8 strings",
+            );
+            return std::ptr::null_mut();
+        };
+        let interface = Interface::ModelExchange;
+        match Instance::<M, Callback>::instantiate(interface, name, token, logging_on, callback) {
+            Ok(instance) => boundary::register(instance),
+            Err((callback, message)) => {
+                callback.emit(Status::Error, "logStatusError", name, &message);
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi3InstantiateScheduledExecution: not provided.
 pub fn instantiate_other(
     kind: &str,
     instance_environment: fmi3InstanceEnvironment,
@@ -130,7 +170,7 @@ pub fn instantiate_other(
         Status::Error,
         "logStatusError",
         &function,
-        "this FMU provides co-simulation only",
+        "this FMU provides no Scheduled Execution",
     );
     std::ptr::null_mut()
 }
@@ -200,10 +240,7 @@ pub mod reason {
         "no structural parameters: it has no Configuration Mode";
     pub const NO_CLOCKS: &str = "it has no Clock variables";
     pub const NO_DEPENDENCIES: &str = "providesPerElementDependencies = false";
-    pub const NO_DIRECTIONAL_DERIVATIVES: &str = "providesDirectionalDerivatives = false";
-    pub const NO_ADJOINT_DERIVATIVES: &str = "providesAdjointDerivatives = false";
     pub const NO_OUTPUT_DERIVATIVES: &str = "maxOutputDerivativeOrder = 0";
-    pub const MODEL_EXCHANGE: &str = "a Model Exchange function";
     pub const SCHEDULED_EXECUTION: &str = "a Scheduled Execution function";
 }
 
@@ -228,7 +265,7 @@ pub unsafe fn unsupported<M: Model>(
 pub unsafe fn no_variables_of_type<M: Model>(
     instance: fmi3Instance,
     function: &str,
-    allowed: u8,
+    allowed: u16,
     n_value_references: usize,
     value_references: *const fmi3ValueReference,
 ) -> fmi3Status {
@@ -453,6 +490,211 @@ pub unsafe fn state_of<M: Model>(instance: fmi3Instance) -> Option<State> {
 
 /// Exports every fmi3 function of the FMI 3.0 header for the model type `$model`, each
 /// checked at compile time against `fmi-sys`'s function type.
+/// Writes `value` through an output argument; false if it is null.
+///
+/// # Safety
+/// A non-null `pointer` is valid for writing.
+unsafe fn put<T>(pointer: *mut T, value: T) -> bool {
+    if pointer.is_null() {
+        return false;
+    }
+    // SAFETY: as this function's contract.
+    unsafe { pointer.write(value) };
+    true
+}
+
+/// fmi3SetTime.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn set_time<M: Model>(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    // SAFETY: as this function's contract.
+    unsafe { with::<M>(instance, "fmi3SetTime", |i| i.set_time(time)) }
+}
+
+/// fmi3SetContinuousStates.
+///
+/// # Safety
+/// As [`with`]; `states` points to `n` values or is null.
+pub unsafe fn set_continuous_states<M: Model>(
+    instance: fmi3Instance,
+    states: *const fmi3Float64,
+    n: usize,
+) -> fmi3Status {
+    let function = "fmi3SetContinuousStates";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(instance, function, |i| match slice(states, n) {
+            Some(x) => i.set_continuous_states(x),
+            None => i.error(format!("{function}: continuousStates is null with n = {n}")),
+        })
+    }
+}
+
+/// A getter of a continuous-state vector: fmi3GetContinuousStates,
+/// fmi3GetContinuousStateDerivatives, fmi3GetEventIndicators,
+/// fmi3GetNominalsOfContinuousStates.
+///
+/// # Safety
+/// As [`with`]; `values` points to `n` writable values or is null.
+pub unsafe fn get_vector<M: Model>(
+    instance: fmi3Instance,
+    function: &str,
+    values: *mut fmi3Float64,
+    n: usize,
+    call: fn(&mut Instance<M, Callback>, &mut [f64]) -> Status,
+) -> fmi3Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(instance, function, |i| match slice_mut(values, n) {
+            Some(out) => call(i, out),
+            None => i.error(format!("{function}: the output array is null with n = {n}")),
+        })
+    }
+}
+
+/// fmi3GetNumberOfContinuousStates, fmi3GetNumberOfEventIndicators.
+///
+/// # Safety
+/// As [`with`]; `n` is null or writable.
+pub unsafe fn number_of<M: Model>(
+    instance: fmi3Instance,
+    function: &str,
+    n: *mut usize,
+    call: fn(&mut Instance<M, Callback>) -> Result<usize, Status>,
+) -> fmi3Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(instance, function, |i| match call(i) {
+            // SAFETY: as this function's contract.
+            Ok(value) => match put(n, value) {
+                true => Status::Ok,
+                false => i.error(format!("{function}: the output argument is null")),
+            },
+            Err(status) => status,
+        })
+    }
+}
+
+/// fmi3CompletedIntegratorStep.
+///
+/// # Safety
+/// As [`with`]; the output arguments are null or writable.
+pub unsafe fn completed_integrator_step<M: Model>(
+    instance: fmi3Instance,
+    enter_event_mode: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    let function = "fmi3CompletedIntegratorStep";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(instance, function, |i| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return i.error(format!(
+                    "{function}: enterEventMode or terminateSimulation is null"
+                ));
+            }
+            match i.completed_integrator_step() {
+                Ok((event, terminate)) => {
+                    // SAFETY: checked non-null; writable as this function's contract.
+                    put(enter_event_mode, event);
+                    put(terminate_simulation, terminate);
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// fmi3UpdateDiscreteStates: no further iteration, no termination, no time event; the
+/// states and their nominals do not change.
+///
+/// # Safety
+/// As [`with`]; the output arguments are null or writable.
+pub unsafe fn update_discrete_states<M: Model>(
+    instance: fmi3Instance,
+    discrete_states_need_update: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    nominals_changed: *mut fmi3Boolean,
+    values_changed: *mut fmi3Boolean,
+    next_event_time_defined: *mut fmi3Boolean,
+    next_event_time: *mut fmi3Float64,
+) -> fmi3Status {
+    let function = "fmi3UpdateDiscreteStates";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(instance, function, |i| {
+            let flags = [
+                discrete_states_need_update,
+                terminate_simulation,
+                nominals_changed,
+                values_changed,
+                next_event_time_defined,
+            ];
+            if flags.iter().any(|f| f.is_null()) || next_event_time.is_null() {
+                return i.error(format!("{function}: an output argument is null"));
+            }
+            let status = i.update_discrete_states();
+            if status == Status::Ok {
+                for flag in flags {
+                    // SAFETY: checked non-null; writable as this function's contract.
+                    put(flag, false);
+                }
+                // SAFETY: as above.
+                put(next_event_time, 0.0);
+            }
+            status
+        })
+    }
+}
+
+/// fmi3GetDirectionalDerivative (`adjoint` false) and fmi3GetAdjointDerivative.
+///
+/// # Safety
+/// As [`with`]; each array is null or has the length given.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn derivative<M: Model>(
+    instance: fmi3Instance,
+    adjoint: bool,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
+) -> fmi3Status {
+    let function = if adjoint {
+        "fmi3GetAdjointDerivative"
+    } else {
+        "fmi3GetDirectionalDerivative"
+    };
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(instance, function, |i| {
+            let arrays = (
+                slice(unknowns, n_unknowns),
+                slice(knowns, n_knowns),
+                slice(seed, n_seed),
+                slice_mut(sensitivity, n_sensitivity),
+            );
+            let (Some(unknowns), Some(knowns), Some(seed), Some(sensitivity)) = arrays else {
+                return i.error(format!(
+                    "{function}: unknowns, knowns, seed or sensitivity is null with a \
+                     non-zero length"
+                ));
+            };
+            if adjoint {
+                i.adjoint_derivative(unknowns, knowns, seed, sensitivity)
+            } else {
+                i.directional_derivative(unknowns, knowns, seed, sensitivity)
+            }
+        })
+    }
+}
+
 #[macro_export]
 macro_rules! export_fmi3 {
     ($model:ty) => {
@@ -492,15 +734,23 @@ macro_rules! export_fmi3 {
         /// As the FMI standard requires of the importer.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-            _instance_name: fmi3String,
-            _instantiation_token: fmi3String,
+            instance_name: fmi3String,
+            instantiation_token: fmi3String,
             _resource_path: fmi3String,
             _visible: fmi3Boolean,
-            _logging_on: fmi3Boolean,
+            logging_on: fmi3Boolean,
             instance_environment: fmi3InstanceEnvironment,
             log_message: fmi3LogMessageCallback,
         ) -> fmi3Instance {
-            x::instantiate_other("ModelExchange", instance_environment, log_message)
+            unsafe {
+                x::instantiate_model_exchange::<$model>(
+                    instance_name,
+                    instantiation_token,
+                    logging_on,
+                    instance_environment,
+                    log_message,
+                )
+            }
         }
         check!(fmi3InstantiateModelExchange, fmi3InstantiateModelExchangeTYPE);
 
@@ -589,11 +839,11 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@transition $model, fmi3Terminate, fmi3TerminateTYPE, Instance::terminate);
         $crate::export_fmi3!(@transition $model, fmi3Reset, fmi3ResetTYPE, Instance::reset);
 
-        $crate::export_fmi3!(@unsupported $model, fmi3EnterEventMode, fmi3EnterEventModeTYPE, (), NO_EVENT_MODE);
+        $crate::export_fmi3!(@transition $model, fmi3EnterEventMode, fmi3EnterEventModeTYPE, Instance::enter_event_mode);
         $crate::export_fmi3!(@unsupported $model, fmi3EnterConfigurationMode, fmi3EnterConfigurationModeTYPE, (), NO_STRUCTURAL_PARAMETERS);
         $crate::export_fmi3!(@unsupported $model, fmi3ExitConfigurationMode, fmi3ExitConfigurationModeTYPE, (), NO_STRUCTURAL_PARAMETERS);
         $crate::export_fmi3!(@unsupported $model, fmi3EvaluateDiscreteStates, fmi3EvaluateDiscreteStatesTYPE, (), NO_EVENT_MODE);
-        $crate::export_fmi3!(@unsupported $model, fmi3EnterContinuousTimeMode, fmi3EnterContinuousTimeModeTYPE, (), MODEL_EXCHANGE);
+        $crate::export_fmi3!(@transition $model, fmi3EnterContinuousTimeMode, fmi3EnterContinuousTimeModeTYPE, Instance::enter_continuous_time_mode);
         $crate::export_fmi3!(@unsupported $model, fmi3EnterStepMode, fmi3EnterStepModeTYPE, (), NO_EVENT_MODE);
 
         /// # Safety
@@ -787,8 +1037,6 @@ macro_rules! export_fmi3 {
         }
         check!(fmi3DeserializeFMUState, fmi3DeserializeFMUStateTYPE);
 
-        $crate::export_fmi3!(@unsupported $model, fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE, (_unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize), NO_DIRECTIONAL_DERIVATIVES);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetAdjointDerivative, fmi3GetAdjointDerivativeTYPE, (_unknowns: *const fmi3ValueReference, _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize, _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64, _n_sensitivity: usize), NO_ADJOINT_DERIVATIVES);
         $crate::export_fmi3!(@unsupported $model, fmi3GetIntervalDecimal, fmi3GetIntervalDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier), NO_CLOCKS);
         $crate::export_fmi3!(@unsupported $model, fmi3GetIntervalFraction, fmi3GetIntervalFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier), NO_CLOCKS);
         $crate::export_fmi3!(@unsupported $model, fmi3GetShiftDecimal, fmi3GetShiftDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _shifts: *mut fmi3Float64), NO_CLOCKS);
@@ -797,18 +1045,91 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@unsupported $model, fmi3SetIntervalFraction, fmi3SetIntervalFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64), NO_CLOCKS);
         $crate::export_fmi3!(@unsupported $model, fmi3SetShiftDecimal, fmi3SetShiftDecimalTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _shifts: *const fmi3Float64), NO_CLOCKS);
         $crate::export_fmi3!(@unsupported $model, fmi3SetShiftFraction, fmi3SetShiftFractionTYPE, (_vrs: *const fmi3ValueReference, _n: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64), NO_CLOCKS);
-        $crate::export_fmi3!(@unsupported $model, fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE, (_discrete_states_need_update: *mut fmi3Boolean, _terminate_simulation: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean, _values_changed: *mut fmi3Boolean, _next_event_time_defined: *mut fmi3Boolean, _next_event_time: *mut fmi3Float64), NO_EVENT_MODE);
-        $crate::export_fmi3!(@unsupported $model, fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE, (_no_set_fmu_state_prior: fmi3Boolean, _enter_event_mode: *mut fmi3Boolean, _terminate_simulation: *mut fmi3Boolean), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3SetTime, fmi3SetTimeTYPE, (_time: fmi3Float64), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3SetContinuousStates, fmi3SetContinuousStatesTYPE, (_states: *const fmi3Float64, _n: usize), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStateDerivativesTYPE, (_derivatives: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetEventIndicators, fmi3GetEventIndicatorsTYPE, (_indicators: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetContinuousStates, fmi3GetContinuousStatesTYPE, (_states: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNominalsOfContinuousStates, fmi3GetNominalsOfContinuousStatesTYPE, (_nominals: *mut fmi3Float64, _n: usize), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE, (_n: *mut usize), MODEL_EXCHANGE);
-        $crate::export_fmi3!(@unsupported $model, fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE, (_n: *mut usize), MODEL_EXCHANGE);
         $crate::export_fmi3!(@unsupported $model, fmi3GetOutputDerivatives, fmi3GetOutputDerivativesTYPE, (_vrs: *const fmi3ValueReference, _n_vrs: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _n_values: usize), NO_OUTPUT_DERIVATIVES);
         $crate::export_fmi3!(@unsupported $model, fmi3ActivateModelPartition, fmi3ActivateModelPartitionTYPE, (_clock_reference: fmi3ValueReference, _activation_time: fmi3Float64), SCHEDULED_EXECUTION);
+
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+            unsafe { x::set_time::<$model>(instance, time) }
+        }
+        check!(fmi3SetTime, fmi3SetTimeTYPE);
+
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3SetContinuousStates(
+            instance: fmi3Instance,
+            states: *const fmi3Float64,
+            n: usize,
+        ) -> fmi3Status {
+            unsafe { x::set_continuous_states::<$model>(instance, states, n) }
+        }
+        check!(fmi3SetContinuousStates, fmi3SetContinuousStatesTYPE);
+
+        $crate::export_fmi3!(@vector $model, fmi3GetContinuousStates, fmi3GetContinuousStatesTYPE, Instance::get_continuous_states);
+        $crate::export_fmi3!(@vector $model, fmi3GetContinuousStateDerivatives, fmi3GetContinuousStateDerivativesTYPE, Instance::get_derivatives);
+        $crate::export_fmi3!(@vector $model, fmi3GetEventIndicators, fmi3GetEventIndicatorsTYPE, Instance::get_event_indicators);
+        $crate::export_fmi3!(@vector $model, fmi3GetNominalsOfContinuousStates, fmi3GetNominalsOfContinuousStatesTYPE, Instance::get_nominals);
+
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, n: *mut usize) -> fmi3Status {
+            unsafe { x::number_of::<$model>(instance, "fmi3GetNumberOfContinuousStates", n, Instance::number_of_continuous_states) }
+        }
+        check!(fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE);
+
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, n: *mut usize) -> fmi3Status {
+            unsafe { x::number_of::<$model>(instance, "fmi3GetNumberOfEventIndicators", n, Instance::number_of_event_indicators) }
+        }
+        check!(fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE);
+
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+            instance: fmi3Instance,
+            _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+            enter_event_mode: *mut fmi3Boolean,
+            terminate_simulation: *mut fmi3Boolean,
+        ) -> fmi3Status {
+            unsafe { x::completed_integrator_step::<$model>(instance, enter_event_mode, terminate_simulation) }
+        }
+        check!(fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE);
+
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+            instance: fmi3Instance,
+            discrete_states_need_update: *mut fmi3Boolean,
+            terminate_simulation: *mut fmi3Boolean,
+            nominals_changed: *mut fmi3Boolean,
+            values_changed: *mut fmi3Boolean,
+            next_event_time_defined: *mut fmi3Boolean,
+            next_event_time: *mut fmi3Float64,
+        ) -> fmi3Status {
+            unsafe {
+                x::update_discrete_states::<$model>(
+                    instance,
+                    discrete_states_need_update,
+                    terminate_simulation,
+                    nominals_changed,
+                    values_changed,
+                    next_event_time_defined,
+                    next_event_time,
+                )
+            }
+        }
+        check!(fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE);
+
+        $crate::export_fmi3!(@derivative $model, fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE, false);
+        $crate::export_fmi3!(@derivative $model, fmi3GetAdjointDerivative, fmi3GetAdjointDerivativeTYPE, true);
 
         /// # Safety
         /// As the FMI standard requires of the importer.
@@ -836,6 +1157,39 @@ macro_rules! export_fmi3 {
             }
         }
         check!(fmi3DoStep, fmi3DoStepTYPE);
+    };
+    (@vector $model:ty, $name:ident, $ty:ident, $call:path) => {
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(instance: fmi3Instance, values: *mut fmi3Float64, n: usize) -> fmi3Status {
+            unsafe { x::get_vector::<$model>(instance, stringify!($name), values, n, $call) }
+        }
+        check!($name, $ty);
+    };
+    (@derivative $model:ty, $name:ident, $ty:ident, $adjoint:expr) => {
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            instance: fmi3Instance,
+            unknowns: *const fmi3ValueReference,
+            n_unknowns: usize,
+            knowns: *const fmi3ValueReference,
+            n_knowns: usize,
+            seed: *const fmi3Float64,
+            n_seed: usize,
+            sensitivity: *mut fmi3Float64,
+            n_sensitivity: usize,
+        ) -> fmi3Status {
+            unsafe {
+                x::derivative::<$model>(
+                    instance, $adjoint, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed,
+                    sensitivity, n_sensitivity,
+                )
+            }
+        }
+        check!($name, $ty);
     };
     (@transition $model:ty, $name:ident, $ty:ident, $call:path) => {
         /// # Safety

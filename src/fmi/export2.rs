@@ -9,7 +9,7 @@
 
 use super::Model;
 use super::boundary::{self, c_string, run, slice, slice_mut, text};
-use super::instance::{Instance, Sink, State, Status, Version, allowed};
+use super::instance::{Instance, Interface, Sink, State, Status, Version, allowed};
 use fmi_sys::fmi2::*;
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -77,8 +77,8 @@ pub fn get_version() -> *const c_char {
     fmi2Version.as_ptr().cast()
 }
 
-/// fmi2Instantiate: a co-simulation instance, or null with a message. Without
-/// `functions` there is nobody to tell why.
+/// fmi2Instantiate: a co-simulation or Model Exchange instance, or null with a message.
+/// Without `functions` there is nobody to tell why.
 ///
 /// # Safety
 /// Pointers are null or valid as the standard requires.
@@ -110,19 +110,25 @@ pub unsafe fn instantiate<M: Model>(
             );
             return std::ptr::null_mut();
         };
-        if fmu_type != fmi2Type_fmi2CoSimulation {
-            callbacks.emit(
-                Status::Error,
-                "logStatusError",
-                name,
-                &format!(
-                    "fmi2Instantiate: fmuType = {fmu_type} is not fmi2CoSimulation: this FMU \
-                     provides co-simulation only"
-                ),
-            );
-            return std::ptr::null_mut();
-        }
-        match Instance::<M, Callbacks>::new(name, guid, logging_on != 0, callbacks) {
+        #[allow(non_upper_case_globals)]
+        let interface = match fmu_type {
+            fmi2Type_fmi2CoSimulation => Interface::CoSimulation,
+            fmi2Type_fmi2ModelExchange => Interface::ModelExchange,
+            _ => {
+                callbacks.emit(
+                    Status::Error,
+                    "logStatusError",
+                    name,
+                    &format!(
+                        "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange (0) \
+                         nor fmi2CoSimulation (1)"
+                    ),
+                );
+                return std::ptr::null_mut();
+            }
+        };
+        let logging_on = logging_on != 0;
+        match Instance::<M, Callbacks>::instantiate(interface, name, guid, logging_on, callbacks) {
             Ok(instance) => boundary::register(instance),
             Err((callbacks, message)) => {
                 callbacks.emit(Status::Error, "logStatusError", name, &message);
@@ -194,12 +200,10 @@ pub unsafe fn transition<M: Model>(
 
 /// Why this FMU provides a function in no state, for the message of [`unsupported`].
 pub mod reason {
-    pub const NO_DIRECTIONAL_DERIVATIVE: &str = "providesDirectionalDerivative = false";
     pub const NO_INPUT_INTERPOLATION: &str = "canInterpolateInputs = false";
     pub const NO_OUTPUT_DERIVATIVES: &str = "maxOutputDerivativeOrder = 0";
     pub const SYNCHRONOUS: &str = "canRunAsynchronuously = false: fmi2DoStep never returns \
                                    fmi2Pending, so there is no step in progress to cancel";
-    pub const MODEL_EXCHANGE: &str = "a Model Exchange function";
 }
 
 /// A function this FMU does not provide, for `reason`: logged, fmi2Error.
@@ -219,7 +223,7 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, reason: &s
 pub unsafe fn no_variables_of_type<M: Model>(
     c: fmi2Component,
     function: &str,
-    allowed: u8,
+    allowed: u16,
     nvr: usize,
     vrs: *const fmi2ValueReference,
 ) -> fmi2Status {
@@ -229,8 +233,155 @@ pub unsafe fn no_variables_of_type<M: Model>(
     })
 }
 
+/// fmi2SetTime.
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe { with::<M>(c, "fmi2SetTime", |i| i.set_time(time)) }
+}
+
+/// fmi2SetContinuousStates.
+///
+/// # Safety
+/// As [`with`]; `x` points to `nx` values or is null.
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let function = "fmi2SetContinuousStates";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, function, |i| match slice(x, nx) {
+            Some(x) => i.set_continuous_states(x),
+            None => i.error(format!("{function}: x is null with nx = {nx}")),
+        })
+    }
+}
+
+/// fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators,
+/// fmi2GetNominalsOfContinuousStates.
+///
+/// # Safety
+/// As [`with`]; `values` points to `n` writable values or is null.
+pub unsafe fn get_vector<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    values: *mut fmi2Real,
+    n: usize,
+    call: fn(&mut Instance<M, Callbacks>, &mut [f64]) -> Status,
+) -> fmi2Status {
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, function, |i| match slice_mut(values, n) {
+            Some(out) => call(i, out),
+            None => i.error(format!("{function}: the output array is null with n = {n}")),
+        })
+    }
+}
+
+/// fmi2CompletedIntegratorStep.
+///
+/// # Safety
+/// As [`with`]; the output arguments are null or writable.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    let function = "fmi2CompletedIntegratorStep";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, function, |i| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return i.error(format!(
+                    "{function}: enterEventMode or terminateSimulation is null"
+                ));
+            }
+            match i.completed_integrator_step() {
+                Ok((event, terminate)) => {
+                    // SAFETY: checked non-null; writable as this function's contract.
+                    *enter_event_mode = fmi2Boolean::from(event);
+                    *terminate_simulation = fmi2Boolean::from(terminate);
+                    Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// fmi2NewDiscreteStates: no further iteration, no termination, no time event; the
+/// states and their nominals do not change.
+///
+/// # Safety
+/// As [`with`]; `event_info` is null or writable.
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    event_info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    let function = "fmi2NewDiscreteStates";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, function, |i| {
+            if event_info.is_null() {
+                return i.error(format!("{function}: eventInfo is null"));
+            }
+            let status = i.update_discrete_states();
+            if status == Status::Ok {
+                // SAFETY: checked non-null; writable as this function's contract.
+                *event_info = fmi2EventInfo {
+                    newDiscreteStatesNeeded: 0,
+                    terminateSimulation: 0,
+                    nominalsOfContinuousStatesChanged: 0,
+                    valuesOfContinuousStatesChanged: 0,
+                    nextEventTimeDefined: 0,
+                    nextEventTime: 0.0,
+                };
+            }
+            status
+        })
+    }
+}
+
+/// fmi2GetDirectionalDerivative: dvUnknown = J dvKnown.
+///
+/// # Safety
+/// As [`with`]; the arrays are null or have the lengths given.
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi2ValueReference,
+    n_knowns: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    let function = "fmi2GetDirectionalDerivative";
+    // SAFETY: as this function's contract.
+    unsafe {
+        with::<M>(c, function, |i| {
+            let arrays = (
+                slice(unknowns, n_unknowns),
+                slice(knowns, n_knowns),
+                slice(dv_known, n_knowns),
+                slice_mut(dv_unknown, n_unknowns),
+            );
+            let (Some(unknowns), Some(knowns), Some(seed), Some(sensitivity)) = arrays else {
+                return i.error(format!(
+                    "{function}: vUnknown_ref, vKnown_ref, dvKnown or dvUnknown is null with a \
+                     non-zero length"
+                ));
+            };
+            i.directional_derivative(unknowns, knowns, seed, sensitivity)
+        })
+    }
+}
+
 /// The states of fmi2Get* (not "instantiated").
-pub const GET: u8 = Version::Fmi2.get_allowed();
+pub const GET: u16 = Version::Fmi2.get_allowed();
 
 /// The value references and values of a get or set call (one count for both), checked for
 /// null pointers.
@@ -748,18 +899,66 @@ macro_rules! export_fmi2 {
             }
             check!(fmi2DeSerializeFMUstate, fmi2DeSerializeFMUstateTYPE);
 
-            $crate::export_fmi2!(@unsupported fmi2GetDirectionalDerivative, fmi2GetDirectionalDerivativeTYPE, (_unknowns: *const fmi2ValueReference, _n_unknowns: usize, _knowns: *const fmi2ValueReference, _n_knowns: usize, _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real), NO_DIRECTIONAL_DERIVATIVE);
 
-            $crate::export_fmi2!(@unsupported fmi2EnterEventMode, fmi2EnterEventModeTYPE, (), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2NewDiscreteStates, fmi2NewDiscreteStatesTYPE, (_event_info: *mut fmi2EventInfo), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2EnterContinuousTimeMode, fmi2EnterContinuousTimeModeTYPE, (), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2CompletedIntegratorStep, fmi2CompletedIntegratorStepTYPE, (_no_set_fmu_state_prior: fmi2Boolean, _enter_event_mode: *mut fmi2Boolean, _terminate_simulation: *mut fmi2Boolean), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2SetTime, fmi2SetTimeTYPE, (_time: fmi2Real), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2SetContinuousStates, fmi2SetContinuousStatesTYPE, (_x: *const fmi2Real, _nx: usize), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2GetDerivatives, fmi2GetDerivativesTYPE, (_derivatives: *mut fmi2Real, _nx: usize), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2GetEventIndicators, fmi2GetEventIndicatorsTYPE, (_indicators: *mut fmi2Real, _ni: usize), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2GetContinuousStates, fmi2GetContinuousStatesTYPE, (_x: *mut fmi2Real, _nx: usize), MODEL_EXCHANGE);
-            $crate::export_fmi2!(@unsupported fmi2GetNominalsOfContinuousStates, fmi2GetNominalsOfContinuousStatesTYPE, (_x_nominal: *mut fmi2Real, _nx: usize), MODEL_EXCHANGE);
+            $crate::export_fmi2!(@transition fmi2EnterEventMode, fmi2EnterEventModeTYPE, Instance::enter_event_mode);
+            $crate::export_fmi2!(@transition fmi2EnterContinuousTimeMode, fmi2EnterContinuousTimeModeTYPE, Instance::enter_continuous_time_mode);
+            $crate::export_fmi2!(@vector fmi2GetContinuousStates, fmi2GetContinuousStatesTYPE, Instance::get_continuous_states);
+            $crate::export_fmi2!(@vector fmi2GetDerivatives, fmi2GetDerivativesTYPE, Instance::get_derivatives);
+            $crate::export_fmi2!(@vector fmi2GetEventIndicators, fmi2GetEventIndicatorsTYPE, Instance::get_event_indicators);
+            $crate::export_fmi2!(@vector fmi2GetNominalsOfContinuousStates, fmi2GetNominalsOfContinuousStatesTYPE, Instance::get_nominals);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                unsafe { x::set_time::<Model>(c, time) }
+            }
+            check!(fmi2SetTime, fmi2SetTimeTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+                unsafe { x::set_continuous_states::<Model>(c, x, nx) }
+            }
+            check!(fmi2SetContinuousStates, fmi2SetContinuousStatesTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _no_set_fmu_state_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate_simulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { x::completed_integrator_step::<Model>(c, enter_event_mode, terminate_simulation) }
+            }
+            check!(fmi2CompletedIntegratorStep, fmi2CompletedIntegratorStepTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, event_info: *mut fmi2EventInfo) -> fmi2Status {
+                unsafe { x::new_discrete_states::<Model>(c, event_info) }
+            }
+            check!(fmi2NewDiscreteStates, fmi2NewDiscreteStatesTYPE);
+
+            /// # Safety
+            /// As the FMI standard requires of the importer.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                unknowns: *const fmi2ValueReference,
+                n_unknowns: usize,
+                knowns: *const fmi2ValueReference,
+                n_knowns: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { x::get_directional_derivative::<Model>(c, unknowns, n_unknowns, knowns, n_knowns, dv_known, dv_unknown) }
+            }
+            check!(fmi2GetDirectionalDerivative, fmi2GetDirectionalDerivativeTYPE);
 
             $crate::export_fmi2!(@unsupported fmi2SetRealInputDerivatives, fmi2SetRealInputDerivativesTYPE, (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real), NO_INPUT_INTERPOLATION);
             $crate::export_fmi2!(@unsupported fmi2GetRealOutputDerivatives, fmi2GetRealOutputDerivativesTYPE, (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real), NO_OUTPUT_DERIVATIVES);
@@ -839,6 +1038,15 @@ macro_rules! export_fmi2 {
             }
             check!(fmi2GetStringStatus, fmi2GetStringStatusTYPE);
         }
+    };
+    (@vector $name:ident, $ty:ident, $call:path) => {
+        /// # Safety
+        /// As the FMI standard requires of the importer.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi2Component, values: *mut fmi2Real, n: usize) -> fmi2Status {
+            unsafe { x::get_vector::<Model>(c, stringify!($name), values, n, $call) }
+        }
+        check!($name, $ty);
     };
     (@transition $name:ident, $ty:ident, $call:path) => {
         /// # Safety
@@ -1066,11 +1274,33 @@ mod tests {
     }
 
     #[test]
-    fn instantiation_refuses_model_exchange_a_foreign_guid_and_no_callbacks() {
+    fn instantiation_refuses_an_unknown_type_a_foreign_guid_and_no_callbacks() {
         let token = plant::DESCRIPTION.instantiation_token;
-        assert!(new_component("me", fmi2Type_fmi2ModelExchange, token).is_null());
+        let me = new_component("me", fmi2Type_fmi2ModelExchange, token);
+        assert!(!me.is_null(), "the plant provides Model Exchange");
+        // SAFETY: a live component, freed once.
+        unsafe { free_instance::<PlantModel>(me) };
+        assert!(new_component("me", 7, token).is_null());
         let (name, _, text) = logged().pop().unwrap();
         assert_eq!(name, "me");
+        assert!(text.contains("fmuType = 7"), "{text}");
+        let (name, lqr_token) = (
+            CString::new("lqr").unwrap(),
+            CString::new(crate::fmi::lqr::DESCRIPTION.instantiation_token).unwrap(),
+        );
+        let functions = callbacks();
+        // SAFETY: valid strings and callbacks for the duration of the call.
+        let lqr = unsafe {
+            instantiate::<crate::fmi::lqr::LqrModel>(
+                name.as_ptr(),
+                fmi2Type_fmi2ModelExchange,
+                lqr_token.as_ptr(),
+                &functions,
+                0,
+            )
+        };
+        assert!(lqr.is_null());
+        let text = logged().pop().unwrap().2;
         assert!(text.contains("co-simulation only"), "{text}");
         assert!(new_component("other", fmi2Type_fmi2CoSimulation, "{0}").is_null());
         assert!(

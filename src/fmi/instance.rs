@@ -58,6 +58,24 @@ pub struct Names {
     pub fmu_state: &'static str,
     pub float_type: &'static str,
     pub enumeration_type: &'static str,
+    /// Model Exchange and the derivatives.
+    pub instantiate_model_exchange: &'static str,
+    pub set_time: &'static str,
+    pub set_continuous_states: &'static str,
+    pub get_continuous_states: &'static str,
+    pub get_derivatives: &'static str,
+    pub get_event_indicators: &'static str,
+    pub get_nominals: &'static str,
+    pub completed_integrator_step: &'static str,
+    pub enter_event_mode: &'static str,
+    /// fmi3UpdateDiscreteStates, fmi2NewDiscreteStates.
+    pub update_discrete_states: &'static str,
+    pub enter_continuous_time_mode: &'static str,
+    pub get_directional_derivative: &'static str,
+    /// FMI 3 only.
+    pub get_adjoint_derivative: &'static str,
+    pub get_number_of_continuous_states: &'static str,
+    pub get_number_of_event_indicators: &'static str,
 }
 
 const FMI3_NAMES: Names = Names {
@@ -84,6 +102,21 @@ const FMI3_NAMES: Names = Names {
     fmu_state: "FMUState",
     float_type: "Float64",
     enumeration_type: "Enumeration (accessed as Int64)",
+    instantiate_model_exchange: "fmi3InstantiateModelExchange",
+    set_time: "fmi3SetTime",
+    set_continuous_states: "fmi3SetContinuousStates",
+    get_continuous_states: "fmi3GetContinuousStates",
+    get_derivatives: "fmi3GetContinuousStateDerivatives",
+    get_event_indicators: "fmi3GetEventIndicators",
+    get_nominals: "fmi3GetNominalsOfContinuousStates",
+    completed_integrator_step: "fmi3CompletedIntegratorStep",
+    enter_event_mode: "fmi3EnterEventMode",
+    update_discrete_states: "fmi3UpdateDiscreteStates",
+    enter_continuous_time_mode: "fmi3EnterContinuousTimeMode",
+    get_directional_derivative: "fmi3GetDirectionalDerivative",
+    get_adjoint_derivative: "fmi3GetAdjointDerivative",
+    get_number_of_continuous_states: "fmi3GetNumberOfContinuousStates",
+    get_number_of_event_indicators: "fmi3GetNumberOfEventIndicators",
 };
 
 const FMI2_NAMES: Names = Names {
@@ -110,6 +143,21 @@ const FMI2_NAMES: Names = Names {
     fmu_state: "FMUstate",
     float_type: "Real",
     enumeration_type: "Enumeration (accessed as Integer)",
+    instantiate_model_exchange: "fmi2Instantiate",
+    set_time: "fmi2SetTime",
+    set_continuous_states: "fmi2SetContinuousStates",
+    get_continuous_states: "fmi2GetContinuousStates",
+    get_derivatives: "fmi2GetDerivatives",
+    get_event_indicators: "fmi2GetEventIndicators",
+    get_nominals: "fmi2GetNominalsOfContinuousStates",
+    completed_integrator_step: "fmi2CompletedIntegratorStep",
+    enter_event_mode: "fmi2EnterEventMode",
+    update_discrete_states: "fmi2NewDiscreteStates",
+    enter_continuous_time_mode: "fmi2EnterContinuousTimeMode",
+    get_directional_derivative: "fmi2GetDirectionalDerivative",
+    get_adjoint_derivative: "fmi2GetAdjointDerivative (FMI 3 only)",
+    get_number_of_continuous_states: "numberOfContinuousStates (FMI 3 only)",
+    get_number_of_event_indicators: "numberOfEventIndicators (FMI 3 only)",
 };
 
 impl Version {
@@ -139,10 +187,28 @@ impl Version {
 
     /// Where the getters are allowed: FMI 3 in every state of FMU State Settable, FMI 2
     /// from fmi2EnterInitializationMode on ("instantiated" has no fmi2Get*, 4.2.4).
-    pub const fn get_allowed(self) -> u8 {
+    pub const fn get_allowed(self) -> u16 {
         match self {
             Self::Fmi2 => allowed::SETTABLE & !allowed::INSTANTIATED,
             Self::Fmi3 => allowed::SETTABLE,
+        }
+    }
+
+    /// Where fmi3EnterEventMode is allowed: Continuous-Time Mode (3.2.1); FMI 2 also in
+    /// Event Mode (3.2.3's table).
+    const fn enter_event_mode_allowed(self) -> u16 {
+        match self {
+            Self::Fmi2 => allowed::EVENT | allowed::CONTINUOUS,
+            Self::Fmi3 => allowed::CONTINUOUS,
+        }
+    }
+
+    /// Where the nominals are: FMI 2 from instantiated on (3.2.3), FMI 3 with the other
+    /// continuous-state getters.
+    const fn nominals_allowed(self) -> u16 {
+        match self {
+            Self::Fmi2 => allowed::DERIVATIVES | allowed::INSTANTIATED,
+            Self::Fmi3 => allowed::DERIVATIVES,
         }
     }
 
@@ -157,9 +223,9 @@ impl Version {
     }
 }
 
-/// The states of the co-simulation state machines this FMU can be in (no configuration or
-/// event mode: it has no structural parameters, clocks or events for the importer; no
-/// asynchronous step for FMI 2).
+/// The states of the co-simulation and Model Exchange state machines this FMU can be in (no
+/// configuration mode: it has no structural parameters or clocks; no asynchronous step for
+/// FMI 2; Event Mode in Model Exchange only).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     Instantiated,
@@ -173,10 +239,14 @@ pub enum State {
     StepFailed,
     /// FMI 2 only: after fmi2Error (FMI 3 goes to Terminated).
     Error,
+    /// Model Exchange: Event Mode, FMI 2 eventMode.
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode, FMI 2 continuousTimeMode.
+    ContinuousTimeMode,
 }
 
 impl State {
-    fn bit(self) -> u8 {
+    fn bit(self) -> u16 {
         match self {
             Self::Instantiated => allowed::INSTANTIATED,
             Self::InitializationMode => allowed::INITIALIZATION,
@@ -185,6 +255,8 @@ impl State {
             Self::Broken => 16,
             Self::StepFailed => allowed::STEP_FAILED,
             Self::Error => allowed::ERROR,
+            Self::EventMode => allowed::EVENT,
+            Self::ContinuousTimeMode => allowed::CONTINUOUS,
         }
     }
 
@@ -201,6 +273,10 @@ impl State {
             (Version::Fmi2, Self::StepMode) => "stepComplete",
             (Version::Fmi2, Self::Terminated) => "terminated",
             (Version::Fmi2, Self::Broken) => "fatal (after fmi2Fatal)",
+            (Version::Fmi3, Self::EventMode) => "EventMode",
+            (Version::Fmi3, Self::ContinuousTimeMode) => "ContinuousTimeMode",
+            (Version::Fmi2, Self::EventMode) => "eventMode",
+            (Version::Fmi2, Self::ContinuousTimeMode) => "continuousTimeMode",
             (_, Self::StepFailed) => "stepFailed",
             (_, Self::Error) => "error",
         }
@@ -218,6 +294,8 @@ impl State {
             Self::Terminated,
             Self::StepFailed,
             Self::Error,
+            Self::EventMode,
+            Self::ContinuousTimeMode,
         ]
         .into_iter()
         .find(|s| s.code() == code)
@@ -227,24 +305,41 @@ impl State {
 /// Sets of states in which a function may be called. FMI 3 never reaches stepFailed or
 /// error, so the sets that contain them mean the same in both versions.
 pub mod allowed {
-    pub const INSTANTIATED: u8 = 1;
-    pub const INITIALIZATION: u8 = 2;
-    pub const STEP: u8 = 4;
-    pub const TERMINATED: u8 = 8;
-    pub const STEP_FAILED: u8 = 32;
-    pub const ERROR: u8 = 64;
+    pub const INSTANTIATED: u16 = 1;
+    pub const INITIALIZATION: u16 = 2;
+    pub const STEP: u16 = 4;
+    pub const TERMINATED: u16 = 8;
+    pub const STEP_FAILED: u16 = 32;
+    pub const ERROR: u16 = 64;
+    pub const EVENT: u16 = 128;
+    pub const CONTINUOUS: u16 = 256;
     /// Every state but after a fatal error: FMI 3's "FMU state settable" super state, the
     /// FMI 2 states of fmi2SetFMUstate, fmi2Reset and fmi2SetDebugLogging.
-    pub const SETTABLE: u8 =
-        INSTANTIATED | INITIALIZATION | STEP | TERMINATED | STEP_FAILED | ERROR;
+    pub const SETTABLE: u16 = INSTANTIATED
+        | INITIALIZATION
+        | STEP
+        | TERMINATED
+        | STEP_FAILED
+        | ERROR
+        | EVENT
+        | CONTINUOUS;
     /// fmi3Get* (FMI 2: [`super::Version::get_allowed`]).
-    pub const GET: u8 = SETTABLE;
+    pub const GET: u16 = SETTABLE;
     /// fmi3Set*, fmi2Set*: further restricted by each variable's causality and variability.
-    pub const SET: u8 = INSTANTIATED | INITIALIZATION | STEP;
-    /// fmi3Terminate (Step Mode), fmi2Terminate (stepComplete, stepFailed).
-    pub const TERMINATE: u8 = STEP | STEP_FAILED;
+    pub const SET: u16 = INSTANTIATED | INITIALIZATION | STEP | EVENT | CONTINUOUS;
+    /// fmi3Terminate (Step Mode; Event and Continuous-Time Mode, super state Initialized),
+    /// fmi2Terminate (stepComplete, stepFailed; eventMode, continuousTimeMode).
+    pub const TERMINATE: u16 = STEP | STEP_FAILED | EVENT | CONTINUOUS;
     /// fmi2Get*Status (stepComplete, stepFailed, terminated).
-    pub const STATUS: u8 = STEP | STEP_FAILED | TERMINATED;
+    pub const STATUS: u16 = STEP | STEP_FAILED | TERMINATED;
+    /// The continuous states, their derivatives, the event indicators and the directional
+    /// derivatives: FMI 3 in Initialization, Event, Continuous-Time Mode and Terminated
+    /// (2.3.4–2.3.6, 3.2.1), in co-simulation in Step Mode too; FMI 2 also in error
+    /// (3.2.3's table, 4.2.4's for fmi2GetDirectionalDerivative, condition 7).
+    pub const DERIVATIVES: u16 =
+        INITIALIZATION | STEP | STEP_FAILED | EVENT | CONTINUOUS | TERMINATED | ERROR;
+    /// fmi3GetNumberOfContinuousStates, fmi3GetNumberOfEventIndicators (2.3.2, 2.3.5).
+    pub const NUMBER_OF: u16 = INSTANTIATED | EVENT;
 }
 
 /// A message sink provided by the importer (see [`super::export`], [`super::export2`]).
@@ -302,9 +397,17 @@ const MAGIC: &[u8; 8] = b"FOREARM\0";
 /// read it (the FMI 2 states stepFailed and error have codes of their own).
 const FORMAT_VERSION: u8 = 2;
 
+/// Which interface an instance serves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
 /// An instance of the FMU whose model is `M`, for the importer behind `S`.
 pub struct Instance<M: Model, S: Sink> {
     name: String,
+    interface: Interface,
     sink: S,
     filter: Filter,
     state: State,
@@ -321,15 +424,40 @@ impl<M: Model, S: Sink> Instance<M, S> {
     /// Checks the instantiation token and creates the instance; Err carries the message to
     /// log through the importer's callback.
     pub fn new(name: &str, token: &str, logging_on: bool, sink: S) -> Result<Self, (S, String)> {
+        Self::instantiate(Interface::CoSimulation, name, token, logging_on, sink)
+    }
+
+    /// As [`Self::new`], for `interface`; Model Exchange needs a model with a continuous
+    /// view ([`Model::continuous`]).
+    pub fn instantiate(
+        interface: Interface,
+        name: &str,
+        token: &str,
+        logging_on: bool,
+        sink: S,
+    ) -> Result<Self, (S, String)> {
         let n = S::VERSION.names();
         let expected = M::description().instantiation_token;
+        let function = match interface {
+            Interface::CoSimulation => n.instantiate,
+            Interface::ModelExchange => n.instantiate_model_exchange,
+        };
+        if interface == Interface::ModelExchange && M::description().model_exchange.is_none() {
+            return Err((
+                sink,
+                format!(
+                    "{function}: this FMU provides co-simulation only (its model description \
+                     has no ModelExchange element)"
+                ),
+            ));
+        }
         if name.trim().is_empty() {
             return Err((
                 sink,
                 format!(
-                    "{}: instanceName {name:?} is empty or white space ({} requires a \
+                    "{function}: instanceName {name:?} is empty or white space ({} requires a \
                      character that is not white space)",
-                    n.instantiate, n.standard
+                    n.standard
                 ),
             ));
         }
@@ -337,14 +465,15 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return Err((
                 sink,
                 format!(
-                    "{}: {} {token:?} is not this FMU's {expected:?}: the modelDescription.xml \
-                     does not belong to this binary",
-                    n.instantiate, n.token
+                    "{function}: {} {token:?} is not this FMU's {expected:?}: the \
+                     modelDescription.xml does not belong to this binary",
+                    n.token
                 ),
             ));
         }
         let instance = Self {
             name: name.to_owned(),
+            interface,
             sink,
             filter: Filter::new(logging_on),
             state: State::Instantiated,
@@ -354,12 +483,16 @@ impl<M: Model, S: Sink> Instance<M, S> {
             time: 0.0,
             initialized: true,
         };
-        instance.trace(format_args!("{}: {name} instantiated", n.instantiate));
+        instance.trace(format_args!("{function}: {name} instantiated"));
         Ok(instance)
     }
 
     pub fn state(&self) -> State {
         self.state
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
 
     pub fn model(&self) -> &M {
@@ -427,7 +560,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// Fails unless the current state is in `allowed`.
-    pub fn check(&mut self, function: &str, allowed: u8) -> Result<(), Status> {
+    pub fn check(&mut self, function: &str, allowed: u16) -> Result<(), Status> {
         self.trace(format_args!("{function}"));
         if self.state.bit() & allowed != 0 {
             return Ok(());
@@ -579,7 +712,18 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if let Err(status) = self.ensure_initialized(function) {
             return status;
         }
-        self.state = State::StepMode;
+        if self.interface == Interface::ModelExchange {
+            let (buffer, start) = (Buffer::default(), self.start_time);
+            let result = self.continuous().start(start, &buffer);
+            self.flush(buffer);
+            if let Err(message) = result {
+                return self.error(format!("{function}: {message}"));
+            }
+            // 3.2.1, 2.3.5: Model Exchange goes on in Event Mode.
+            self.state = State::EventMode;
+        } else {
+            self.state = State::StepMode;
+        }
         Status::Ok
     }
 
@@ -671,6 +815,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             Causality::Independent => "the independent variable".into(),
             Causality::CalculatedParameter => "a calculated parameter".into(),
             Causality::Output => "an output".into(),
+            Causality::Local => "a local variable".into(),
         };
         Err(self.error(format!(
             "{function}: {} cannot be set in state {}: it is {what}",
@@ -692,7 +837,10 @@ impl<M: Model, S: Sink> Instance<M, S> {
             matches!(
                 v.causality,
                 Causality::Output | Causality::CalculatedParameter
-            )
+            ) || M::description()
+                .initial_unknowns
+                .iter()
+                .any(|(vr, _)| *vr == v.value_reference)
         };
         if S::VERSION == Version::Fmi2
             && let Some(v) = variables.clone().find(|v| !initial_unknown(v))
@@ -928,10 +1076,25 @@ impl<M: Model, S: Sink> Instance<M, S> {
         })
     }
 
-    /// fmi3SetFMUState, fmi2SetFMUstate.
+    /// fmi3SetFMUState, fmi2SetFMUstate. A state of the other interface's state machine
+    /// (Step Mode; Event or Continuous-Time Mode) is refused.
     pub fn restore(&mut self, saved: &SavedState<M>) -> Status {
-        if let Err(status) = self.check(self.names().set_fmu_state, allowed::SETTABLE) {
+        let f = self.names().set_fmu_state;
+        if let Err(status) = self.check(f, allowed::SETTABLE) {
             return status;
+        }
+        let model_exchange = matches!(saved.state, State::EventMode | State::ContinuousTimeMode);
+        let co_simulation = matches!(saved.state, State::StepMode | State::StepFailed);
+        let foreign = match self.interface {
+            Interface::CoSimulation => model_exchange,
+            Interface::ModelExchange => co_simulation,
+        };
+        if foreign {
+            return self.error(format!(
+                "{f}: the state was saved in {} by an instance of the other interface \
+                 (co-simulation or Model Exchange)",
+                saved.state.name(S::VERSION)
+            ));
         }
         self.model = saved.model.clone();
         self.state = saved.state;
@@ -1036,6 +1199,308 @@ impl<M: Model, S: Sink> Instance<M, S> {
             stop_time: (!stop.is_nan()).then_some(stop),
             initialized,
         })
+    }
+}
+
+/// Model Exchange (FMI 3.0 chapter 3, FMI 2.0 chapter 3) and the directional and adjoint
+/// derivatives of both interfaces.
+impl<M: Model, S: Sink> Instance<M, S> {
+    /// The model's continuous view; the description promised one (checked at instantiation
+    /// for Model Exchange, by the derivative functions for co-simulation).
+    fn continuous(&mut self) -> &mut dyn super::Continuous {
+        self.model
+            .continuous()
+            .expect("a model with a ModelExchange description has a continuous view")
+    }
+
+    /// The number of continuous states and event indicators of the description.
+    fn sizes() -> (usize, usize) {
+        M::description().model_exchange.map_or((0, 0), |me| {
+            (me.derivatives.len(), me.event_indicators.len())
+        })
+    }
+
+    /// The state check of a Model Exchange function: Model Exchange instances only, in the
+    /// states `allowed`.
+    fn check_exchange(&mut self, function: &str, allowed: u16) -> Result<(), Status> {
+        if self.interface != Interface::ModelExchange {
+            self.trace(format_args!("{function}"));
+            return Err(self.error(format!(
+                "{function}: a Model Exchange function, called on a co-simulation instance \
+                 (in state {})",
+                self.state_name()
+            )));
+        }
+        self.check(function, allowed)
+    }
+
+    /// Checks that the importer's array has the size the description gives.
+    fn check_size(
+        &mut self,
+        function: &str,
+        argument: &str,
+        n: usize,
+        expected: usize,
+    ) -> Result<(), Status> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(self.error(format!(
+                "{function}: {argument} = {n}, but this FMU has {expected}"
+            )))
+        }
+    }
+
+    /// fmi3GetNumberOfContinuousStates.
+    pub fn number_of_continuous_states(&mut self) -> Result<usize, Status> {
+        let f = self.names().get_number_of_continuous_states;
+        self.check_exchange(f, allowed::NUMBER_OF)?;
+        Ok(Self::sizes().0)
+    }
+
+    /// fmi3GetNumberOfEventIndicators.
+    pub fn number_of_event_indicators(&mut self) -> Result<usize, Status> {
+        let f = self.names().get_number_of_event_indicators;
+        self.check_exchange(f, allowed::NUMBER_OF)?;
+        Ok(Self::sizes().1)
+    }
+
+    /// fmi3SetTime, fmi2SetTime (Continuous-Time Mode).
+    pub fn set_time(&mut self, time: f64) -> Status {
+        let f = self.names().set_time;
+        if let Err(status) = self.check_exchange(f, allowed::CONTINUOUS) {
+            return status;
+        }
+        if !time.is_finite() {
+            return self.error(format!("{f}: time = {time} is not finite"));
+        }
+        self.time = time;
+        self.continuous().set_time(time);
+        Status::Ok
+    }
+
+    /// fmi3SetContinuousStates, fmi2SetContinuousStates: every value finite, else an error
+    /// naming the state; nothing is applied then.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        let f = self.names().set_continuous_states;
+        if let Err(status) = self.check_exchange(f, allowed::CONTINUOUS) {
+            return status;
+        }
+        if let Err(status) = self.check_size(f, "nContinuousStates", x.len(), Self::sizes().0) {
+            return status;
+        }
+        let names = self.continuous().state_names();
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return self.error(format!(
+                "{f}: {} (continuous state {k}) = {} is not finite; the states stay at t = {} s",
+                names[k], x[k], self.time
+            ));
+        }
+        let time = self.time;
+        self.continuous().set_states(time, x);
+        Status::Ok
+    }
+
+    /// The common part of the getters of continuous-state vectors: state, interface and
+    /// size checks, initialisation in Initialization Mode, then `read`.
+    fn read_vector(
+        &mut self,
+        function: &str,
+        allowed: u16,
+        argument: &str,
+        out: &mut [f64],
+        expected: usize,
+        read: fn(&dyn super::Continuous, &mut [f64]),
+    ) -> Status {
+        if let Err(status) = self.check_exchange(function, allowed) {
+            return status;
+        }
+        if let Err(status) = self.check_size(function, argument, out.len(), expected) {
+            return status;
+        }
+        if self.state == State::InitializationMode
+            && let Err(status) = self.ensure_initialized(function)
+        {
+            return status;
+        }
+        read(self.continuous(), out);
+        Status::Ok
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
+        let f = self.names().get_continuous_states;
+        let n = Self::sizes().0;
+        self.read_vector(
+            f,
+            allowed::DERIVATIVES,
+            "nContinuousStates",
+            out,
+            n,
+            |c, o| c.states(o),
+        )
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
+        let f = self.names().get_derivatives;
+        let n = Self::sizes().0;
+        self.read_vector(
+            f,
+            allowed::DERIVATIVES,
+            "nContinuousStates",
+            out,
+            n,
+            |c, o| c.derivatives(o),
+        )
+    }
+
+    pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Status {
+        let f = self.names().get_event_indicators;
+        let n = Self::sizes().1;
+        self.read_vector(
+            f,
+            allowed::DERIVATIVES,
+            "nEventIndicators",
+            out,
+            n,
+            |c, o| c.event_indicators(o),
+        )
+    }
+
+    /// The states' nominal sizes, the integrator's own (1 rad, 1 rad/s, Fo, vmax, 1).
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
+        let f = self.names().get_nominals;
+        let n = Self::sizes().0;
+        let allowed = S::VERSION.nominals_allowed();
+        self.read_vector(f, allowed, "nContinuousStates", out, n, |c, o| {
+            c.nominals(o)
+        })
+    }
+
+    /// fmi3CompletedIntegratorStep, fmi2CompletedIntegratorStep: the physiological limits
+    /// are watched here; never an event or a termination.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {
+        let f = self.names().completed_integrator_step;
+        self.check_exchange(f, allowed::CONTINUOUS)?;
+        let (buffer, time) = (Buffer::default(), self.time);
+        self.continuous().completed_integrator_step(time, &buffer);
+        self.flush(buffer);
+        Ok((false, false))
+    }
+
+    /// fmi3EnterEventMode, fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> Status {
+        let f = self.names().enter_event_mode;
+        match self.check_exchange(f, S::VERSION.enter_event_mode_allowed()) {
+            Ok(()) => {
+                self.state = State::EventMode;
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    }
+
+    /// fmi3UpdateDiscreteStates, fmi2NewDiscreteStates: the tendon modes follow the state.
+    /// Then nothing is left to report: no further iteration, no termination, no time event,
+    /// and the states and nominals stay (a mode switch changes the right-hand side only).
+    pub fn update_discrete_states(&mut self) -> Status {
+        let f = self.names().update_discrete_states;
+        if let Err(status) = self.check_exchange(f, allowed::EVENT) {
+            return status;
+        }
+        let (buffer, time) = (Buffer::default(), self.time);
+        self.continuous().update_discrete_states(time, &buffer);
+        self.flush(buffer);
+        Status::Ok
+    }
+
+    /// fmi3EnterContinuousTimeMode, fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        let f = self.names().enter_continuous_time_mode;
+        match self.check_exchange(f, allowed::EVENT) {
+            Ok(()) => {
+                self.state = State::ContinuousTimeMode;
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    }
+
+    /// The Jacobian ∂unknowns/∂knowns, row-major, after the state and argument checks of
+    /// the derivative functions (`seed` and `sensitivity` sizes as `function` wants them).
+    fn jacobian_for(
+        &mut self,
+        function: &str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        sizes: [(&str, usize, usize); 2],
+    ) -> Result<Vec<f64>, Status> {
+        self.check(function, allowed::DERIVATIVES)?;
+        if M::description().model_exchange.is_none() {
+            return Err(self.error(format!(
+                "{function}: not provided by this FMU (providesDirectionalDerivative(s) = \
+                 false); called in state {}",
+                self.state_name()
+            )));
+        }
+        for (argument, n, expected) in sizes {
+            self.check_size(function, argument, n, expected)?;
+        }
+        if self.state == State::InitializationMode {
+            self.ensure_initialized(function)?;
+        }
+        match self.continuous().jacobian(unknowns, knowns) {
+            Ok(j) => Ok(j),
+            Err(message) => Err(self.error(format!("{function}: {message}"))),
+        }
+    }
+
+    /// fmi3GetDirectionalDerivative, fmi2GetDirectionalDerivative: sensitivity = J seed.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Status {
+        let f = self.names().get_directional_derivative;
+        let sizes = [
+            ("nSeed", seed.len(), knowns.len()),
+            ("nSensitivity", sensitivity.len(), unknowns.len()),
+        ];
+        let j = match self.jacobian_for(f, unknowns, knowns, sizes) {
+            Ok(j) => j,
+            Err(status) => return status,
+        };
+        for (i, value) in sensitivity.iter_mut().enumerate() {
+            let row = &j[i * knowns.len()..(i + 1) * knowns.len()];
+            *value = row.iter().zip(seed).map(|(a, b)| a * b).sum();
+        }
+        Status::Ok
+    }
+
+    /// fmi3GetAdjointDerivative: sensitivity = seedᵀ J, one value per known.
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Status {
+        let f = self.names().get_adjoint_derivative;
+        let sizes = [
+            ("nSeed", seed.len(), unknowns.len()),
+            ("nSensitivity", sensitivity.len(), knowns.len()),
+        ];
+        let j = match self.jacobian_for(f, unknowns, knowns, sizes) {
+            Ok(j) => j,
+            Err(status) => return status,
+        };
+        for (k, value) in sensitivity.iter_mut().enumerate() {
+            *value = (0..unknowns.len())
+                .map(|i| seed[i] * j[i * knowns.len() + k])
+                .sum();
+        }
+        Status::Ok
     }
 }
 

@@ -365,6 +365,7 @@ pub static DESCRIPTION: Description = Description {
     outputs: &OUTPUTS,
     initial_unknowns: &INITIAL_UNKNOWNS,
     default_experiment: (0.0, 3.0, 0.001),
+    model_exchange: None,
 };
 
 /// The stored parameters and signals.

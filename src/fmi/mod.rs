@@ -78,4 +78,46 @@ pub trait Model: Clone + 'static {
     /// false for a state saved before the model was (re)initialised from its parameters,
     /// which it will be before any use.
     fn decode(bytes: &[u8], initialized: bool) -> Result<Self, String>;
+
+    /// The continuous-time view for Model Exchange and directional derivatives, for a model
+    /// whose description has a [`description::ModelExchange`]; None otherwise.
+    fn continuous(&mut self) -> Option<&mut dyn Continuous> {
+        None
+    }
+}
+
+/// A model as an ODE with state events, for an importer's own solver (Model Exchange), and
+/// its Jacobian (directional and adjoint derivatives, in either interface). The layer has
+/// checked the state machine, the counts and the values before it calls these.
+pub trait Continuous {
+    /// The continuous states' names, in order.
+    fn state_names(&self) -> &'static [&'static str];
+
+    /// Prepares Model Exchange after initialisation at `time`; the error names the
+    /// parameter that rules it out.
+    fn start(&mut self, time: f64, log: &dyn Log) -> Result<(), String>;
+
+    fn set_time(&mut self, time: f64);
+
+    fn states(&self, out: &mut [f64]);
+
+    /// Replaces the states at `time`; every value is finite.
+    fn set_states(&mut self, time: f64, x: &[f64]);
+
+    fn nominals(&self, out: &mut [f64]);
+
+    fn derivatives(&self, out: &mut [f64]);
+
+    fn event_indicators(&self, out: &mut [f64]);
+
+    /// Event Mode: brings the discrete state (modes) up to date with the continuous state at
+    /// `time`; the states themselves do not jump.
+    fn update_discrete_states(&mut self, time: f64, log: &dyn Log);
+
+    /// After an accepted integrator step at `time`.
+    fn completed_integrator_step(&mut self, time: f64, log: &dyn Log);
+
+    /// ∂unknowns/∂knowns at the current state and inputs, row-major (one row per unknown);
+    /// the error names a value reference that is no unknown or no known.
+    fn jacobian(&self, unknowns: &[u32], knowns: &[u32]) -> Result<Vec<f64>, String>;
 }

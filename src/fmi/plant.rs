@@ -3,18 +3,24 @@
 //! Value references are published: never renumber one, only add new ones.
 
 use super::description::{
-    Causality, Description, Enumeration, Initial, Kind, Quantity, Variability, Variable, join,
+    Causality, Description, Enumeration, Initial, Kind, ModelExchange, Quantity, Variability,
+    Variable, join,
 };
 use super::store::Store;
 use super::units as q;
-use super::{Category, Log, Model, Quiet, StepFailure};
+use super::{Category, Continuous, Log, Model, Quiet, StepFailure};
 use crate::codec::{Reader, Writer};
-use crate::formulation::{FormulationKind, Inputs, PhysicalState, slack_bit};
+use crate::control::linearize::{external_moment_column, jacobians, physical_output_jacobian};
+use crate::formulation::{
+    ForceVelocity, ForearmSystem, Formulation, FormulationKind, Inputs, PhysicalState, slack_bit,
+};
+use crate::integrator::OdeSystem;
 use crate::operating_point::operating_point;
 use crate::params::{HandInertia, ModelOptions, MuscleParams, Params, PassiveForceUnits};
 use crate::physiology::{Excursion, Monitor};
 use crate::plant::{AnyPlant, Outputs, Tolerances};
 use crate::sensors::SIGNAL_DESCRIPTIONS;
+use crate::sensors::output_matrix;
 use crate::{Muscle, tendon};
 
 pub const FORMULATION: Enumeration = Enumeration {
@@ -89,6 +95,22 @@ pub const TENDON_FORCE: u32 = 25;
 pub const FIBER_LENGTH: u32 = 27;
 pub const FIBER_VELOCITY: u32 = 29;
 pub const TENDON_STRAIN: u32 = 31;
+/// der(x) of the continuous states x = [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2]: 40 … 47.
+pub const DERIVATIVE: u32 = 40;
+/// The slack guard's event indicators, biceps and triceps: 50, 51.
+pub const EVENT_INDICATOR: u32 = 50;
+/// The continuous states of Model Exchange, the force–velocity formulation's (5.15), by
+/// their output value references.
+pub const STATES: [u32; 8] = [
+    ANGLE,
+    VELOCITY,
+    TENDON_FORCE,
+    TENDON_FORCE + 1,
+    FIBER_VELOCITY,
+    FIBER_VELOCITY + 1,
+    ACTIVATION,
+    ACTIVATION + 1,
+];
 pub const FOREARM_MASS: u32 = 100;
 pub const FOREARM_LENGTH: u32 = 101;
 pub const COM_FROM_DISTAL: u32 = 102;
@@ -564,6 +586,91 @@ const IO: [Variable; 24] = [
     ),
 ];
 
+const fn local(
+    name: &'static str,
+    value_reference: u32,
+    description: &'static str,
+    quantity: &'static Quantity,
+) -> Variable {
+    float(
+        name,
+        value_reference,
+        description,
+        Causality::Local,
+        Variability::Continuous,
+        Some(Initial::Calculated),
+        quantity,
+        None,
+        UNBOUNDED,
+    )
+}
+
+/// The state derivatives and event indicators of Model Exchange.
+const CONTINUOUS: [Variable; 10] = [
+    local(
+        "der(elbow.angle)",
+        DERIVATIVE,
+        "dθ/dt = θ̇",
+        &q::ANGULAR_VELOCITY,
+    ),
+    local(
+        "der(elbow.velocity)",
+        DERIVATIVE + 1,
+        "d²θ/dt², the limb's equation of motion (4.15)",
+        &q::ANGULAR_ACCELERATION,
+    ),
+    local(
+        "der(biceps.tendon_force)",
+        DERIVATIVE + 2,
+        "dFt1/dt = Kt(Ft1) dlt1/dt (3.15), 0 while the tendon is slack",
+        &q::FORCE_RATE,
+    ),
+    local(
+        "der(triceps.tendon_force)",
+        DERIVATIVE + 3,
+        "dFt2/dt = Kt(Ft2) dlt2/dt (3.15), 0 while the tendon is slack",
+        &q::FORCE_RATE,
+    ),
+    local(
+        "der(biceps.fiber_velocity)",
+        DERIVATIVE + 4,
+        "d²lm1/dt² = (Ft1 − Fm1)/Mm1 (3.26)",
+        &q::ACCELERATION,
+    ),
+    local(
+        "der(triceps.fiber_velocity)",
+        DERIVATIVE + 5,
+        "d²lm2/dt² = (Ft2 − Fm2)/Mm2 (3.26)",
+        &q::ACCELERATION,
+    ),
+    local(
+        "der(biceps.activation)",
+        DERIVATIVE + 6,
+        "da1/dt, activation dynamics (3.3)",
+        &q::RATE,
+    ),
+    local(
+        "der(triceps.activation)",
+        DERIVATIVE + 7,
+        "da2/dt, activation dynamics (3.3)",
+        &q::RATE,
+    ),
+    local(
+        "biceps.tendon_guard",
+        EVENT_INDICATOR,
+        "Event indicator of the biceps tendon's slack mode, negative for slack: max(εt1, v1) \
+         while taut, v1 while slack, v1 = (dltm1/dθ θ̇ − l̇m1)/vmax1",
+        &q::DIMENSIONLESS,
+    ),
+    local(
+        "triceps.tendon_guard",
+        EVENT_INDICATOR + 1,
+        "Event indicator of the triceps tendon's slack mode, negative for slack: max(εt2, v2) \
+         while taut, v2 while slack, v2 = (dltm2/dθ θ̇ − l̇m2)/vmax2",
+        &q::DIMENSIONLESS,
+    ),
+];
+
 const FORMULATION_CHOICE: [Variable; 1] = [choice(
     "formulation",
     FORMULATION_VR,
@@ -703,8 +810,9 @@ const SOLVER_AND_START: [Variable; 15] = [
 ];
 
 /// Every variable of the plant, in value-reference order.
-pub static VARIABLES: [Variable; 64] = join(&[
+pub static VARIABLES: [Variable; 74] = join(&[
     &IO,
+    &CONTINUOUS,
     &PLANT_PARAMETERS,
     &FORMULATION_CHOICE,
     &MODEL_OPTIONS,
@@ -787,22 +895,136 @@ const HOLDING_DEPENDENCIES: &[u32] = &[
 
 const NO_DEPENDENCIES: &[u32] = &[];
 
-/// Outputs: none depends directly on an input (inputs act through the dynamics).
-const OUTPUTS: [(u32, &[u32]); 20] = {
-    let mut outputs = [(0, NO_DEPENDENCIES); 20];
-    let mut k = 0;
-    while k < 8 {
-        outputs[k].0 = Y1 + k as u32;
-        k += 1;
-    }
-    while k < 20 {
-        outputs[k].0 = ANGLE + (k - 8) as u32;
-        k += 1;
-    }
-    outputs
+// The knowns each unknown depends on (states and inputs), the non-zero pattern of the
+// analytic Jacobian with both tendons taut (a test holds them to it).
+const D_ANGLE: &[u32] = &[ANGLE];
+const D_VELOCITY: &[u32] = &[VELOCITY];
+const D_FORCE: [&[u32]; 2] = [&[TENDON_FORCE], &[TENDON_FORCE + 1]];
+const D_ACTIVATION: [&[u32]; 2] = [&[ACTIVATION], &[ACTIVATION + 1]];
+const D_FIBER_VELOCITY: [&[u32]; 2] = [&[FIBER_VELOCITY], &[FIBER_VELOCITY + 1]];
+/// lm = ltm(θ) − lt(Ft) (5.15); εt follows Ft alone.
+const D_FIBER_LENGTH: [&[u32]; 2] = [&[ANGLE, TENDON_FORCE], &[ANGLE, TENDON_FORCE + 1]];
+/// The spindles, rows 5 and 6 of C.
+const D_SPINDLE: [&[u32]; 2] = [
+    &[ANGLE, TENDON_FORCE, FIBER_VELOCITY],
+    &[ANGLE, TENDON_FORCE + 1, FIBER_VELOCITY + 1],
+];
+/// The event indicators: the strain and the path rate dltm/dθ θ̇ − l̇m.
+const D_GUARD: [&[u32]; 2] = [
+    &[ANGLE, VELOCITY, TENDON_FORCE, FIBER_VELOCITY],
+    &[ANGLE, VELOCITY, TENDON_FORCE + 1, FIBER_VELOCITY + 1],
+];
+
+/// Outputs: functions of the state; none depends directly on an input (inputs act through
+/// the dynamics).
+const OUTPUTS: [(u32, &[u32]); 20] = [
+    (Y1, D_ANGLE),
+    (Y1 + 1, D_VELOCITY),
+    (Y1 + 2, D_FORCE[0]),
+    (Y1 + 3, D_FORCE[1]),
+    (Y1 + 4, D_SPINDLE[0]),
+    (Y1 + 5, D_SPINDLE[1]),
+    (Y1 + 6, D_ACTIVATION[0]),
+    (Y1 + 7, D_ACTIVATION[1]),
+    (ANGLE, D_ANGLE),
+    (VELOCITY, D_VELOCITY),
+    (ACTIVATION, D_ACTIVATION[0]),
+    (ACTIVATION + 1, D_ACTIVATION[1]),
+    (TENDON_FORCE, D_FORCE[0]),
+    (TENDON_FORCE + 1, D_FORCE[1]),
+    (FIBER_LENGTH, D_FIBER_LENGTH[0]),
+    (FIBER_LENGTH + 1, D_FIBER_LENGTH[1]),
+    (FIBER_VELOCITY, D_FIBER_VELOCITY[0]),
+    (FIBER_VELOCITY + 1, D_FIBER_VELOCITY[1]),
+    (TENDON_STRAIN, D_FORCE[0]),
+    (TENDON_STRAIN + 1, D_FORCE[1]),
+];
+
+/// The state derivatives (4.15), (3.15), (3.26), (3.3) and what each depends on.
+const DERIVATIVES: [(u32, u32, &[u32]); 8] = [
+    (DERIVATIVE, ANGLE, D_VELOCITY),
+    (
+        DERIVATIVE + 1,
+        VELOCITY,
+        &[
+            EXTERNAL_MOMENT,
+            ANGLE,
+            VELOCITY,
+            TENDON_FORCE,
+            TENDON_FORCE + 1,
+        ],
+    ),
+    (
+        DERIVATIVE + 2,
+        TENDON_FORCE,
+        &[ANGLE, VELOCITY, TENDON_FORCE, FIBER_VELOCITY],
+    ),
+    (
+        DERIVATIVE + 3,
+        TENDON_FORCE + 1,
+        &[ANGLE, VELOCITY, TENDON_FORCE + 1, FIBER_VELOCITY + 1],
+    ),
+    (
+        DERIVATIVE + 4,
+        FIBER_VELOCITY,
+        &[ANGLE, ACTIVATION, TENDON_FORCE, FIBER_VELOCITY],
+    ),
+    (
+        DERIVATIVE + 5,
+        FIBER_VELOCITY + 1,
+        &[ANGLE, ACTIVATION + 1, TENDON_FORCE + 1, FIBER_VELOCITY + 1],
+    ),
+    (DERIVATIVE + 6, ACTIVATION, &[U1, ACTIVATION]),
+    (DERIVATIVE + 7, ACTIVATION + 1, &[U2, ACTIVATION + 1]),
+];
+
+static MODEL_EXCHANGE: ModelExchange = ModelExchange {
+    derivatives: &DERIVATIVES,
+    event_indicators: &[
+        (EVENT_INDICATOR, D_GUARD[0]),
+        (EVENT_INDICATOR + 1, D_GUARD[1]),
+    ],
 };
 
-const INITIAL_UNKNOWNS: [(u32, &[u32]); 22] = [
+/// The initial derivatives depend on the initial state, the parameters and the inputs.
+const DERIVATIVE_DEPENDENCIES: &[u32] = &{
+    let mut d = [0; 39];
+    let mut k = 0;
+    while k < 3 {
+        d[k] = U1 + k as u32;
+        k += 1;
+    }
+    while k < 9 {
+        d[k] = FOREARM_MASS + (k - 3) as u32;
+        k += 1;
+    }
+    while k < 25 {
+        let field = (k - 9) as u32;
+        d[k] = if field < 8 {
+            BICEPS_PARAMETERS + field
+        } else {
+            TRICEPS_PARAMETERS + field - 8
+        };
+        k += 1;
+    }
+    let choices = [
+        FORMULATION_VR,
+        PASSIVE_FORCE_UNITS_VR,
+        HAND_INERTIA_VR,
+        INITIALIZATION_VR,
+    ];
+    while k < 29 {
+        d[k] = choices[k - 25];
+        k += 1;
+    }
+    while k < 39 {
+        d[k] = INITIAL + (k - 29) as u32;
+        k += 1;
+    }
+    d
+};
+
+const INITIAL_UNKNOWNS: [(u32, &[u32]); 30] = [
     (Y1, ANGLE_DEPENDENCIES),
     (Y1 + 1, VELOCITY_DEPENDENCIES),
     (Y1 + 2, BALANCE_DEPENDENCIES),
@@ -823,6 +1045,14 @@ const INITIAL_UNKNOWNS: [(u32, &[u32]); 22] = [
     (FIBER_VELOCITY + 1, FIBER_VELOCITY_DEPENDENCIES),
     (TENDON_STRAIN, BALANCE_DEPENDENCIES),
     (TENDON_STRAIN + 1, BALANCE_DEPENDENCIES),
+    (DERIVATIVE, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 1, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 2, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 3, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 4, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 5, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 6, DERIVATIVE_DEPENDENCIES),
+    (DERIVATIVE + 7, DERIVATIVE_DEPENDENCIES),
     (HOLDING_U1, HOLDING_DEPENDENCIES),
     (HOLDING_U2, NO_DEPENDENCIES),
 ];
@@ -845,6 +1075,7 @@ pub static DESCRIPTION: Description = Description {
     outputs: &OUTPUTS,
     initial_unknowns: &INITIAL_UNKNOWNS,
     default_experiment: (0.0, 3.0, 0.001),
+    model_exchange: Some(&MODEL_EXCHANGE),
 };
 
 /// The plant model behind the FMU.
@@ -1015,6 +1246,58 @@ impl PlantModel {
         }
     }
 
+    /// The force–velocity state of the current physical state (in any formulation: the
+    /// derivatives and Jacobians are of that state vector).
+    fn force_velocity_state(&self) -> [f64; 8] {
+        ForceVelocity::state(&self.plant.physical_state())
+    }
+
+    /// The plant as the force–velocity ODE under the current inputs.
+    fn system(&self) -> ForearmSystem<'_, ForceVelocity> {
+        ForearmSystem {
+            params: self.plant.params(),
+            inputs: self.inputs(),
+            formulation: ForceVelocity,
+        }
+    }
+
+    fn state_derivatives(&self) -> [f64; 8] {
+        let x = self.force_velocity_state();
+        self.system()
+            .derivative(self.plant.time(), &x, self.plant.mode())
+    }
+
+    fn guards(&self) -> [f64; 2] {
+        self.system()
+            .event_indicators(&self.force_velocity_state(), self.plant.mode())
+    }
+
+    /// The force–velocity plant; Model Exchange runs only with it ([`Continuous::start`]).
+    fn exchange_plant(&mut self) -> &mut crate::plant::Plant<8, ForceVelocity> {
+        self.plant
+            .force_velocity_mut()
+            .expect("Model Exchange starts only with formulation = force_velocity")
+    }
+
+    /// Logs the tendons whose mode differs between `before` and now, at `time`.
+    fn log_mode_changes(&self, before: u8, time: &str, log: &dyn Log) {
+        let changed = self.plant.mode() ^ before;
+        for m in Muscle::ALL {
+            let bit = slack_bit(m);
+            if changed & bit != 0 {
+                let now = if self.plant.mode() & bit != 0 {
+                    "slack"
+                } else {
+                    "taut"
+                };
+                log.log(
+                    Category::Events,
+                    &format!("{} tendon turned {now} {time}", m.name()),
+                );
+            }
+        }
+    }
+
     fn output(&self, vr: u32) -> f64 {
         let o = &self.outputs;
         let s = &o.state;
@@ -1065,6 +1348,8 @@ impl Model for PlantModel {
         match vr {
             HOLDING_U1 | HOLDING_U2 => self.holding[(vr - HOLDING_U1) as usize],
             11..=32 => self.output(vr),
+            40..=47 => self.state_derivatives()[(vr - DERIVATIVE) as usize],
+            50 | 51 => self.guards()[(vr - EVENT_INDICATOR) as usize],
             _ => self.store.value(vr),
         }
     }
@@ -1124,21 +1409,7 @@ impl Model for PlantModel {
             })
             .map_err(|e| failure(&e))?;
         log_excursions(&crossings, log);
-        let changed = self.plant.mode() ^ mode_before;
-        for m in Muscle::ALL {
-            let bit = slack_bit(m);
-            if changed & bit != 0 {
-                let now = if self.plant.mode() & bit != 0 {
-                    "slack"
-                } else {
-                    "taut"
-                };
-                log.log(
-                    Category::Events,
-                    &format!("{} tendon turned {now} before t = {t_end} s", m.name()),
-                );
-            }
-        }
+        self.log_mode_changes(mode_before, &format!("before t = {t_end} s"), log);
         self.outputs = self.plant.outputs();
         Ok(())
     }
@@ -1175,6 +1446,143 @@ impl Model for PlantModel {
             return Err("malformed plant state: formulation mismatch".into());
         }
         Ok(model)
+    }
+
+    fn continuous(&mut self) -> Option<&mut dyn Continuous> {
+        Some(self)
+    }
+}
+
+/// The column of a known (a state or an input) in [A | B | ∂f/∂M].
+fn known_column(vr: u32) -> Option<usize> {
+    match vr {
+        U1 => Some(8),
+        U2 => Some(9),
+        EXTERNAL_MOMENT => Some(10),
+        _ => STATES.iter().position(|&s| s == vr),
+    }
+}
+
+impl Continuous for PlantModel {
+    fn state_names(&self) -> &'static [&'static str] {
+        &<ForceVelocity as Formulation<8>>::STATE_NAMES
+    }
+
+    fn start(&mut self, time: f64, log: &dyn Log) -> Result<(), String> {
+        let formulation = self.formulation();
+        if formulation != FormulationKind::ForceVelocity {
+            return Err(format!(
+                "formulation = {} ({}): Model Exchange integrates the force–velocity states \
+                 [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] only; set formulation = force_velocity ({})",
+                formulation.name(),
+                FORMULATION.value_of(formulation.name()).unwrap_or(0),
+                FORMULATION.value_of("force_velocity").unwrap_or(0),
+            ));
+        }
+        let before = self.plant.mode();
+        let x = self.force_velocity_state();
+        let mode = self.system().settled_mode(&x, before);
+        self.exchange_plant().set_state(time, x, mode);
+        self.log_mode_changes(before, &format!("at the start, t = {time} s"), log);
+        Ok(())
+    }
+
+    fn set_time(&mut self, time: f64) {
+        let (x, mode) = (self.force_velocity_state(), self.plant.mode());
+        self.exchange_plant().set_state(time, x, mode);
+    }
+
+    fn states(&self, out: &mut [f64]) {
+        out.copy_from_slice(&self.force_velocity_state());
+    }
+
+    fn set_states(&mut self, time: f64, x: &[f64]) {
+        let mode = self.plant.mode();
+        let mut state = [0.0; 8];
+        state.copy_from_slice(x);
+        self.exchange_plant().set_state(time, state, mode);
+        self.outputs = self.plant.outputs();
+    }
+
+    fn nominals(&self, out: &mut [f64]) {
+        out.copy_from_slice(&ForceVelocity::nominal(&self.store.params()));
+    }
+
+    fn derivatives(&self, out: &mut [f64]) {
+        out.copy_from_slice(&self.state_derivatives());
+    }
+
+    fn event_indicators(&self, out: &mut [f64]) {
+        out.copy_from_slice(&self.guards());
+    }
+
+    fn update_discrete_states(&mut self, time: f64, log: &dyn Log) {
+        let before = self.plant.mode();
+        let x = self.force_velocity_state();
+        let mode = self.system().settled_mode(&x, before);
+        if mode != before {
+            self.exchange_plant().set_state(time, x, mode);
+            self.log_mode_changes(before, &format!("at t = {time} s"), log);
+        }
+    }
+
+    fn completed_integrator_step(&mut self, time: f64, log: &dyn Log) {
+        let params = *self.plant.params();
+        let crossings = self
+            .limits
+            .observe(&params, time, &self.plant.physical_state());
+        log_excursions(&crossings, log);
+    }
+
+    fn jacobian(&self, unknowns: &[u32], knowns: &[u32]) -> Result<Vec<f64>, String> {
+        let p = self.plant.params();
+        let x = self.force_velocity_state();
+        let (a, b) = jacobians(p, &x, self.inputs().excitation, self.plant.mode());
+        let moment = external_moment_column(p);
+        let c = output_matrix(p);
+        let physical = physical_output_jacobian(p, &x);
+        let columns: Vec<usize> = knowns
+            .iter()
+            .map(|&vr| {
+                known_column(vr).ok_or_else(|| {
+                    format!(
+                        "value reference {vr} ({}) is no known: the knowns are the continuous \
+                         states and the inputs u1, u2, external_moment",
+                        DESCRIPTION.variable(vr).map_or("no variable", |v| v.name)
+                    )
+                })
+            })
+            .collect::<Result<_, _>>()?;
+        let mut out = Vec::with_capacity(unknowns.len() * knowns.len());
+        for &vr in unknowns {
+            let row: [f64; 11] = match vr {
+                40..=47 => {
+                    let i = (vr - DERIVATIVE) as usize;
+                    std::array::from_fn(|k| match k {
+                        0..8 => a[(i, k)],
+                        8 | 9 => b[(i, k - 8)],
+                        _ => moment[i],
+                    })
+                }
+                11..=18 => {
+                    let i = (vr - Y1) as usize;
+                    std::array::from_fn(|k| if k < 8 { c[(i, k)] } else { 0.0 })
+                }
+                21..=32 => {
+                    let i = (vr - ANGLE) as usize;
+                    std::array::from_fn(|k| if k < 8 { physical[(i, k)] } else { 0.0 })
+                }
+                _ => {
+                    return Err(format!(
+                        "value reference {vr} ({}) is no unknown: the unknowns are the state \
+                         derivatives der(…) and the outputs",
+                        DESCRIPTION.variable(vr).map_or("no variable", |v| v.name)
+                    ));
+                }
+            };
+            out.extend(columns.iter().map(|&k| row[k]));
+        }
+        Ok(out)
     }
 }
 

@@ -73,3 +73,18 @@ pub const TORQUE: Quantity = Quantity {
     name: "Torque",
     unit: &NEWTON_METRE,
 };
+pub const RADIAN_PER_SECOND2: Unit = unit("rad/s2", 0, 0, -2, 1);
+pub const NEWTON_PER_SECOND: Unit = unit("N/s", 1, 1, -3, 0);
+pub const PER_SECOND: Unit = unit("1/s", 0, 0, -1, 0);
+pub const ANGULAR_ACCELERATION: Quantity = Quantity {
+    name: "AngularAcceleration",
+    unit: &RADIAN_PER_SECOND2,
+};
+pub const FORCE_RATE: Quantity = Quantity {
+    name: "ForceRate",
+    unit: &NEWTON_PER_SECOND,
+};
+pub const RATE: Quantity = Quantity {
+    name: "Rate",
+    unit: &PER_SECOND,
+};

@@ -183,8 +183,10 @@ const FMI2_NOTES: &str = "\n<h2>FMI 2.0</h2>\n<ul>\n<li>The same binary, variabl
     fmi2Discard the FMU is in stepFailed: fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the \
     time it stayed at, and fmi2SetFMUstate of a state saved before the step retries it. After \
     fmi2Error only reading, fmi2SetFMUstate, fmi2Reset and fmi2FreeInstance are \
-    allowed.</li>\n<li>Not provided: Model Exchange, directional derivatives, input \
-    interpolation, output derivatives, asynchronous steps.</li>\n</ul>\n";
+    allowed.</li>\n<li>Model Exchange (plant): fmi2Instantiate with fmi2ModelExchange, then \
+    eventMode after fmi2ExitInitializationMode, fmi2NewDiscreteStates, \
+    fmi2EnterContinuousTimeMode; fmi2GetDirectionalDerivative in both interfaces.</li>\n\
+    <li>Not provided: input interpolation, output derivatives, asynchronous steps.</li>\n</ul>\n";
 
 /// The documentation page of `fmu` for `standard`: the FMU's own sections (naming that
 /// standard's functions), then every variable.
@@ -196,7 +198,7 @@ fn documentation(fmu: &Fmu, standard: Standard) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\
          <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #999;padding:2px 6px;text-align:left}}code{{white-space:nowrap}}</style>\
-         </head><body>\n<h1>{name} <small>({id}{suffix}.fmu, {standard} co-simulation, version {version})</small></h1>\n\
+         </head><body>\n<h1>{name} <small>({id}{suffix}.fmu, {standard} {interfaces}, version {version})</small></h1>\n\
          <p>{description}</p>\n",
         name = escape(d.model_name),
         id = d.model_identifier,
@@ -204,6 +206,11 @@ fn documentation(fmu: &Fmu, standard: Standard) -> String {
         standard = standard.name(),
         version = d.version,
         description = escape(d.description),
+        interfaces = if d.model_exchange.is_some() {
+            "Model Exchange and co-simulation"
+        } else {
+            "co-simulation"
+        },
     );
     match standard {
         Standard::Fmi3 => html.push_str(fmu.documentation),
@@ -223,6 +230,7 @@ fn documentation(fmu: &Fmu, standard: Standard) -> String {
             Causality::CalculatedParameter => "calculated parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         };
         let (unit, start, range) = match v.kind {
             Kind::Float64 {
