@@ -64,10 +64,14 @@ def stepping(fmu: raw.Fmu, name: str = "bad") -> raw.RawInstance:
     return i
 
 
-def unchanged(i: raw.RawInstance, before: dict, what: str) -> list[str]:
-    """Problems if any Float64 value differs from ``before`` or is not finite."""
+def unchanged(i: raw.RawInstance, before: dict, what: str, finite_derivatives: bool = True) -> list[str]:
+    """Problems if any Float64 value differs from ``before`` or is not finite (but for the
+    state derivatives der(…) when ``finite_derivatives`` is false)."""
     after = i.snapshot()
-    problems = [f"{what}: {n} is {v!r}" for n, v in raw.non_finite(after).items()]
+    non_finite = raw.non_finite(after).items()
+    problems = [
+        f"{what}: {n} is {v!r}" for n, v in non_finite if finite_derivatives or not n.startswith("der(")
+    ]
     changed = {n: (before[n], after[n]) for n in before if raw.bits([before[n]]) != raw.bits([after[n]])}
     if changed:
         problems.append(f"{what}: values changed: {changed}")
@@ -240,7 +244,9 @@ def test_absurd_inputs_without_a_range_give_finite_outputs_or_a_discard(raw_by_v
                 # The values before the step: those of the saved state.
                 current = i.snapshot()
                 assert i.set_state(state) == OK
-                problems += unchanged(i, current, f"{what}, discarded")
+                # The state derivatives see the absurd input: der(elbow.velocity) = (… + M)/J
+                # overflows for |M| near the largest double, as it should.
+                problems += unchanged(i, current, f"{what}, discarded", finite_derivatives=False)
             elif status != OK:
                 problems.append(f"{what}: step returned {STATUS_NAMES[status]}: {i.messages[-1:]}")
             else:

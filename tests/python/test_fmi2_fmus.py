@@ -161,7 +161,8 @@ def test_the_documentation_page_is_the_fmi2_one(packages, name):
         page = archive.read("documentation/index.html").decode()
     d2 = read_model_description(str(fmi2))
     identifier = d2.coSimulation.modelIdentifier
-    assert f"{identifier}_fmi2.fmu, FMI 2.0 co-simulation" in page
+    interfaces = "Model Exchange and co-simulation" if d2.modelExchange else "co-simulation"
+    assert f"{identifier}_fmi2.fmu, FMI 2.0 {interfaces}" in page
     assert "fmi3" not in page
     assert "stepFailed" in page and "fmi2SetupExperiment" in page
     for v in d2.modelVariables:
@@ -177,10 +178,11 @@ def test_version_and_platform(raw_fmus2):
 # --- fmi2Instantiate and the logger ----------------------------------------------------------------
 
 
-def test_model_exchange_is_refused(raw_fmus2, packages):
-    """Co-simulation only (no <ModelExchange> element): fmi2Instantiate(fmi2ModelExchange)
-    returns NULL."""
-    fmu = raw_fmus2["plant"]
+def test_model_exchange_is_refused_by_the_controller(raw_fmus2, packages):
+    """The controller is co-simulation only (no <ModelExchange> element):
+    fmi2Instantiate(fmi2ModelExchange) returns NULL."""
+    fmu = raw_fmus2["lqr"]
+    assert fmu.description.modelExchange is None
     model = FMU2Model(
         guid=fmu.token, unzipDirectory=fmu.dir, modelIdentifier=fmu.identifier, instanceName="me"
     )
@@ -208,20 +210,26 @@ def _instantiate(fmu: raw.Fmu, name, token, fmu_type=raw.CO_SIMULATION, with_log
 @pytest.mark.parametrize("name", FMUS)
 def test_instantiation_with_bad_arguments_returns_null_with_a_message(raw_fmus2, name):
     """instanceName NULL, empty or white space ("must be non-empty ... at least one character
-    that is no white space", 2.1.5), fmuGUID NULL or another FMU's, fmuType
-    fmi2ModelExchange: NULL, and a message that says why. Without callbacks there is nobody
+    that is no white space", 2.1.5), fmuGUID NULL or another FMU's, an fmuType that is no
+    fmi2Type, and fmi2ModelExchange for an FMU without a ModelExchange element (the
+    controller): NULL, and a message that says why. Without callbacks there is nobody
     to tell: NULL. Without a logger an instance still works, and its errors do not crash."""
     fmu = raw_fmus2[name]
     token = fmu.token.encode()
     problems = []
-    for what, instance_name, guid, fmu_type, text in (
+    model_exchange = fmu.description.modelExchange is not None
+    cases = [
+        ("fmuType 7", b"x", token, 7, "fmuType = 7"),
+    ] + ([] if model_exchange else [
+        ("model exchange", b"x", token, raw.MODEL_EXCHANGE, "co-simulation only"),
+    ])
+    for what, instance_name, guid, fmu_type, text in cases + [
         ("instanceName NULL", None, token, raw.CO_SIMULATION, "instanceName"),
         ("instanceName empty", b"", token, raw.CO_SIMULATION, "instanceName"),
         ("instanceName white space", b" \t ", token, raw.CO_SIMULATION, "instanceName"),
         ("fmuGUID NULL", b"x", None, raw.CO_SIMULATION, "fmuGUID"),
         ("another GUID", b"x", b"{00000000-0000-0000-0000-000000000000}", raw.CO_SIMULATION, "fmuGUID"),
-        ("model exchange", b"x", token, raw.MODEL_EXCHANGE, "co-simulation only"),
-    ):
+    ]:
         pointer, messages = _instantiate(fmu, instance_name, guid, fmu_type)
         if pointer:
             problems.append(f"{what}: instantiated")

@@ -29,7 +29,7 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2LastSuccessfulTime
-from fmpy.fmi3 import FMU3Model, FMU3ScheduledExecution
+from fmpy.fmi3 import FMU3ScheduledExecution
 from fmpy.validation import validate_fmu
 
 import fmu_instance
@@ -228,10 +228,9 @@ def test_library_exports_every_fmi3_function(plant_fmu, tmp_path):
     assert extra == []
 
 
-@pytest.mark.parametrize("interface", [FMU3Model, FMU3ScheduledExecution], ids=["ME", "SE"])
-def test_other_interface_types_are_refused(plant_description, plant_dir, interface):
-    """Co-simulation only: instantiating for model exchange or scheduled execution gives NULL."""
-    fmu = interface(
+def test_scheduled_execution_is_refused(plant_description, plant_dir):
+    """Co-simulation and Model Exchange only: instantiating for scheduled execution gives NULL."""
+    fmu = FMU3ScheduledExecution(
         guid=plant_description.guid,
         unzipDirectory=plant_dir,
         modelIdentifier=plant_description.coSimulation.modelIdentifier,
