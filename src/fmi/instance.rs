@@ -2330,6 +2330,142 @@ mod tests {
     /// One core, one state format: a state serialized through either interface restores
     /// through the other and continues bit for bit; FMI 2's own states become the FMI 3
     /// states they correspond to.
+    fn exchange<S: Sink + Default + Into<Messages> + Clone>() -> (Instance<PlantModel, S>, Messages)
+    {
+        let sink = S::default();
+        let messages: Messages = sink.clone().into();
+        let token = plant::DESCRIPTION.instantiation_token;
+        let i = Instance::instantiate(Interface::ModelExchange, "me", token, false, sink)
+            .map_err(|(_, message)| message)
+            .unwrap();
+        (i, messages)
+    }
+
+    impl<const FMI2: bool> From<Recording<FMI2>> for Messages {
+        fn from(r: Recording<FMI2>) -> Self {
+            r.0
+        }
+    }
+
+    /// FMI 3.0, 3.2: Instantiated → Initialization Mode → Event Mode → Continuous-Time Mode
+    /// and back; FMI 2.0's table (3.2.3) the same with eventMode and continuousTimeMode.
+    #[test]
+    fn model_exchange_follows_both_state_machines() {
+        fn run<S: Sink + Default + Clone + Into<Messages>>(event: &str, continuous: &str) {
+            let (mut i, messages) = exchange::<S>();
+            let mut x = [0.0; 8];
+            // Not yet: states are set in Continuous-Time Mode only.
+            assert_eq!(i.set_continuous_states(&x), Status::Error);
+            assert!(
+                last(&messages).contains("not allowed in state"),
+                "{}",
+                last(&messages)
+            );
+            let (mut i, _) = exchange::<S>();
+            if S::VERSION == Version::Fmi2 {
+                assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+                assert_eq!(i.enter_set_up_initialization_mode(), Status::Ok);
+            } else {
+                assert_eq!(i.number_of_continuous_states(), Ok(8));
+                assert_eq!(i.number_of_event_indicators(), Ok(2));
+                assert_eq!(i.enter_initialization_mode(None, 0.0, None), Status::Ok);
+            }
+            assert_eq!(i.get_continuous_states(&mut x), Status::Ok);
+            assert_eq!(i.exit_initialization_mode(), Status::Ok);
+            assert_eq!(i.state_name(), event);
+            assert_eq!(
+                i.do_step(0.0, 1e-3).0,
+                Status::Error,
+                "no doStep in Model Exchange"
+            );
+            let (mut i, messages) = {
+                let (mut i, messages) = exchange::<S>();
+                if S::VERSION == Version::Fmi2 {
+                    i.setup_experiment(None, 0.0, None);
+                    i.enter_set_up_initialization_mode();
+                } else {
+                    i.enter_initialization_mode(None, 0.0, None);
+                }
+                assert_eq!(i.exit_initialization_mode(), Status::Ok);
+                (i, messages)
+            };
+            assert_eq!(i.update_discrete_states(), Status::Ok);
+            assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
+            assert_eq!(i.state_name(), continuous);
+            assert_eq!(i.set_time(0.01), Status::Ok);
+            assert_eq!(i.get_continuous_states(&mut x), Status::Ok);
+            let mut dx = [0.0; 8];
+            assert_eq!(i.get_derivatives(&mut dx), Status::Ok);
+            // dθ/dt = θ̇; with u1 = 0 instead of the holding excitation a1 decays (3.3).
+            assert_eq!(dx[0], x[1]);
+            assert!(dx[6] < 0.0, "{dx:?}");
+            let mut z = [0.0; 2];
+            assert_eq!(i.get_event_indicators(&mut z), Status::Ok);
+            assert_eq!(i.get_event_indicators(&mut [0.0; 3]), Status::Error);
+            assert!(
+                last(&messages).contains("nEventIndicators = 3"),
+                "{}",
+                last(&messages)
+            );
+            let (mut i, messages) = {
+                let (mut i, messages) = exchange::<S>();
+                if S::VERSION == Version::Fmi2 {
+                    i.setup_experiment(None, 0.0, None);
+                    i.enter_set_up_initialization_mode();
+                } else {
+                    i.enter_initialization_mode(None, 0.0, None);
+                }
+                i.exit_initialization_mode();
+                i.enter_continuous_time_mode();
+                (i, messages)
+            };
+            x[2] = f64::NAN;
+            assert_eq!(i.set_continuous_states(&x), Status::Error);
+            let message = last(&messages);
+            assert!(
+                message.contains(i.names().set_continuous_states)
+                    && message.contains("biceps.tendon_force (continuous state 2) = NaN"),
+                "{message}"
+            );
+        }
+        run::<Recorder>("EventMode", "ContinuousTimeMode");
+        run::<Recorder2>("eventMode", "continuousTimeMode");
+    }
+
+    #[test]
+    fn directional_and_adjoint_derivatives_are_one_jacobian() {
+        let (mut i, _) = stepping();
+        let unknowns = [plant::DERIVATIVE + 1, plant::Y1 + 4];
+        let knowns = [plant::ANGLE, plant::TENDON_FORCE, plant::EXTERNAL_MOMENT];
+        let mut columns = [[0.0; 2]; 3];
+        for (k, column) in columns.iter_mut().enumerate() {
+            let mut seed = [0.0; 3];
+            seed[k] = 1.0;
+            assert_eq!(
+                i.directional_derivative(&unknowns, &knowns, &seed, column),
+                Status::Ok
+            );
+        }
+        for r in 0..2 {
+            let mut seed = [0.0; 2];
+            seed[r] = 1.0;
+            let mut row = [0.0; 3];
+            assert_eq!(
+                i.adjoint_derivative(&unknowns, &knowns, &seed, &mut row),
+                Status::Ok
+            );
+            for k in 0..3 {
+                assert_eq!(row[k], columns[k][r]);
+            }
+        }
+        assert!(columns[2][0] > 0.0 && columns[2][1] == 0.0);
+        // Wrong sizes are errors naming the argument.
+        assert_eq!(
+            i.directional_derivative(&unknowns, &knowns, &[1.0], &mut [0.0; 2]),
+            Status::Error
+        );
+    }
+
     #[test]
     fn serialized_states_cross_between_fmi_versions() {
         let run = |i: &mut dyn FnMut(f64) -> [f64; 2]| {

@@ -1664,6 +1664,111 @@ mod tests {
         );
     }
 
+    /// The declared dependencies are the non-zero pattern of the analytic Jacobian: every
+    /// entry that is non-zero somewhere is declared, and every declared one is non-zero
+    /// somewhere (taut tendons, states away from every symmetric point).
+    #[test]
+    fn declared_dependencies_are_the_jacobians_pattern() {
+        let mut model = PlantModel::new();
+        let knowns: Vec<u32> = STATES
+            .iter()
+            .copied()
+            .chain([U1, U2, EXTERNAL_MOMENT])
+            .collect();
+        let unknowns: Vec<(u32, &[u32])> = DERIVATIVES
+            .iter()
+            .map(|(d, _, deps)| (*d, *deps))
+            .chain(OUTPUTS.iter().copied())
+            .collect();
+        let vrs: Vec<u32> = unknowns.iter().map(|(vr, _)| *vr).collect();
+        let mut seen = vec![false; vrs.len() * knowns.len()];
+        for (angle, forces, u) in [
+            (0.3, [300.0, 40.0], 0.4),
+            (-0.5, [1500.0, 5.0], 0.9),
+            (0.1, [20.0, 200.0], 0.1),
+        ] {
+            model.set_int64(INITIALIZATION_VR, 3);
+            for (k, value) in [
+                angle, -0.7, forces[0], forces[1], 0.0, 0.0, 0.03, -0.02, 0.3, 0.2,
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                model.set_float64(INITIAL + k as u32, value);
+            }
+            model.set_float64(U1, u);
+            model.set_float64(U2, u / 2.0);
+            model.initialize(0.0, &Quiet).unwrap();
+            assert_eq!(model.plant.mode(), 0, "both tendons taut");
+            let j = model.jacobian(&vrs, &knowns).unwrap();
+            for (r, (vr, deps)) in unknowns.iter().enumerate() {
+                for (c, known) in knowns.iter().enumerate() {
+                    let nonzero = j[r * knowns.len() + c] != 0.0;
+                    let declared = deps.contains(known);
+                    assert!(
+                        declared || !nonzero,
+                        "{} depends on {} but does not declare it",
+                        DESCRIPTION.variable(*vr).unwrap().name,
+                        DESCRIPTION.variable(*known).unwrap().name
+                    );
+                    seen[r * knowns.len() + c] |= nonzero;
+                }
+            }
+        }
+        for (r, (vr, deps)) in unknowns.iter().enumerate() {
+            for dep in *deps {
+                let c = knowns.iter().position(|k| k == dep).unwrap();
+                assert!(
+                    seen[r * knowns.len() + c],
+                    "{} declares {} but never depends on it",
+                    DESCRIPTION.variable(*vr).unwrap().name,
+                    DESCRIPTION.variable(*dep).unwrap().name
+                );
+            }
+        }
+        assert!(
+            model
+                .jacobian(&[HOLDING_U1], &knowns)
+                .unwrap_err()
+                .contains("holding.u1")
+        );
+        assert!(model.jacobian(&vrs, &[RTOL]).unwrap_err().contains("rtol"));
+    }
+
+    #[test]
+    fn a_slack_tendon_has_no_force_row_and_the_mode_follows_the_guard() {
+        let mut model = PlantModel::new();
+        // Chapter V passive start: the triceps starts slack (its length is about to fall).
+        model.set_int64(INITIALIZATION_VR, 2);
+        model.initialize(0.0, &Quiet).unwrap();
+        model.start(0.0, &Quiet).unwrap();
+        assert_eq!(model.plant.mode(), slack_bit(Muscle::Triceps));
+        let j = model.jacobian(&[DERIVATIVE + 3], &STATES).unwrap();
+        assert!(j.iter().all(|&v| v == 0.0), "{j:?}");
+        let mut z = [0.0; 2];
+        model.event_indicators(&mut z);
+        // The triceps indicator is the tendon length rate, 0 at rest.
+        assert_eq!(z[1], 0.0);
+        // Make the triceps tendon lengthen: the guard turns positive, the update turns it taut.
+        let mut x = [0.0; 8];
+        model.states(&mut x);
+        x[5] = -0.01;
+        model.set_states(0.0, &x);
+        model.event_indicators(&mut z);
+        assert!(z[1] > 0.0);
+        model.update_discrete_states(0.0, &Quiet);
+        assert_eq!(model.plant.mode(), 0);
+    }
+
+    #[test]
+    fn model_exchange_needs_the_force_velocity_formulation() {
+        let mut model = PlantModel::new();
+        model.set_int64(FORMULATION_VR, 1);
+        model.initialize(0.0, &Quiet).unwrap();
+        let message = model.start(0.0, &Quiet).unwrap_err();
+        assert!(message.starts_with("formulation = full (1)"), "{message}");
+    }
+
     #[test]
     fn the_state_encoding_round_trips() {
         let mut model = PlantModel::new();
