@@ -1,5 +1,5 @@
-//! One FMU instance: the co-simulation state machines of FMI 3.0 and FMI 2.0, argument and
-//! value checks, logging, and saved FMU states. Safe Rust; the C boundaries are in
+//! One FMU instance: the co-simulation and Model Exchange state machines of FMI 3.0 and
+//! FMI 2.0 (the interface is chosen at instantiation), argument and value checks, logging, and saved FMU states. Safe Rust; the C boundaries are in
 //! [`super::export`] (FMI 3) and [`super::export2`] (FMI 2), which map their types onto the
 //! same methods. The version is the sink's ([`Sink::VERSION`]): it names the functions and
 //! states in messages and decides the few rules in which the two standards differ.

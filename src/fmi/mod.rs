@@ -1,7 +1,7 @@
 //! The FMI layer shared by the project's FMUs, after the Reference-FMUs: one core and one
-//! variable table per FMU, served as FMI 3.0 and FMI 2.0 co-simulation from the same shared
-//! library. [`instance`] holds every entry point's logic with both standards' allowed-state
-//! checks, [`export_fmi3`](crate::export_fmi3) and [`export_fmi2`](crate::export_fmi2)
+//! variable table per FMU, served as FMI 3.0 and FMI 2.0 co-simulation (and, for a model
+//! with a [`Continuous`] view, Model Exchange) from the same shared library. [`instance`]
+//! holds every entry point's logic with both standards' allowed-state checks, [`export_fmi3`](crate::export_fmi3) and [`export_fmi2`](crate::export_fmi2)
 //! export the C symbols for one [`Model`] (the fmi3* and fmi2* names do not clash), and each
 //! FMU is a variable table ([`description`], which writes both model descriptions) plus a
 //! [`Model`] that maps it onto the core.
