@@ -292,6 +292,26 @@ impl<const N: usize, F: Formulation<N>> Plant<N, F> {
             .map_err(PlantError::Integration)
     }
 
+    /// Integrates to `t_end`, calling `watch(t, state)` with the physical state at the end of
+    /// each accepted step.
+    pub fn advance_watching(
+        &mut self,
+        t_end: f64,
+        mut watch: impl FnMut(f64, &PhysicalState),
+    ) -> Result<(), PlantError> {
+        let system = ForearmSystem {
+            params: &self.params,
+            inputs: self.inputs,
+            formulation: self.formulation,
+        };
+        let params = &self.params;
+        self.integrator
+            .advance_observed(&system, t_end, |segment| {
+                watch(segment.t1, &F::physical(params, &segment.eval(segment.t1)));
+            })
+            .map_err(PlantError::Integration)
+    }
+
     /// Replaces the state and mode at `t` (Model Exchange: the importer integrates).
     pub fn set_state(&mut self, t: f64, x: [f64; N], mode: u8) {
         self.integrator.reset(t, x, mode);
@@ -449,12 +469,7 @@ impl AnyPlant {
         t_end: f64,
         mut watch: impl FnMut(f64, &PhysicalState),
     ) -> Result<(), PlantError> {
-        dispatch!(self, p => {
-            let view = *p;
-            p.advance_observed(t_end, |segment| {
-                watch(segment.t1, &view.physical_state_of(&segment.eval(segment.t1)));
-            })
-        })
+        dispatch!(self, p => p.advance_watching(t_end, &mut watch))
     }
 
     pub fn physical_state(&self) -> PhysicalState {

@@ -1280,7 +1280,8 @@ impl PlantModel {
     }
 
     /// Logs the tendons whose mode differs between `before` and now, at `time`.
-    fn log_mode_changes(&self, before: u8, time: &str, log: &dyn Log) {
+    /// `time` is formatted only when a tendon changed mode (every doStep calls this).
+    fn log_mode_changes(&self, before: u8, time: std::fmt::Arguments, log: &dyn Log) {
         let changed = self.plant.mode() ^ before;
         for m in Muscle::ALL {
             let bit = slack_bit(m);
@@ -1400,7 +1401,8 @@ impl Model for PlantModel {
             ))
         };
         self.plant.set_inputs(inputs).map_err(|e| failure(&e))?;
-        let params = self.store.params();
+        // The plant's own parameters: fixed once initialised, so the store's values.
+        let params = *self.plant.params();
         let limits = &mut self.limits;
         let mut crossings = vec![];
         self.plant
@@ -1409,7 +1411,7 @@ impl Model for PlantModel {
             })
             .map_err(|e| failure(&e))?;
         log_excursions(&crossings, log);
-        self.log_mode_changes(mode_before, &format!("before t = {t_end} s"), log);
+        self.log_mode_changes(mode_before, format_args!("before t = {t_end} s"), log);
         self.outputs = self.plant.outputs();
         Ok(())
     }
@@ -1483,7 +1485,7 @@ impl Continuous for PlantModel {
         let x = self.force_velocity_state();
         let mode = self.system().settled_mode(&x, before);
         self.exchange_plant().set_state(time, x, mode);
-        self.log_mode_changes(before, &format!("at the start, t = {time} s"), log);
+        self.log_mode_changes(before, format_args!("at the start, t = {time} s"), log);
         Ok(())
     }
 
@@ -1522,7 +1524,7 @@ impl Continuous for PlantModel {
         let mode = self.system().settled_mode(&x, before);
         if mode != before {
             self.exchange_plant().set_state(time, x, mode);
-            self.log_mode_changes(before, &format!("at t = {time} s"), log);
+            self.log_mode_changes(before, format_args!("at t = {time} s"), log);
         }
     }
 
