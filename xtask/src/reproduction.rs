@@ -83,26 +83,14 @@ fn number(
 ) -> Row {
     let places = decimals(printed);
     let half_unit = 0.5 * 10f64.powi(-(places as i32));
-    number_within(quantity, source, printed, computed, half_unit, expect)
-}
-
-/// As [`number`], reproduced when within `tolerance`.
-fn number_within(
-    quantity: impl Into<String>,
-    source: &'static str,
-    printed: &str,
-    computed: f64,
-    tolerance: f64,
-    expect: Expect,
-) -> Row {
     let value: f64 = printed.parse().expect("a printed number");
-    let places = decimals(printed) + 2;
+    let shown = places + 2;
     Row {
         quantity: quantity.into(),
         source,
         printed: minus(printed),
-        computed: minus(&format!("{computed:.places$}")),
-        reproduced: (computed - value).abs() <= tolerance,
+        computed: minus(&format!("{computed:.shown$}")),
+        reproduced: (computed - value).abs() <= half_unit,
         expect,
     }
 }
