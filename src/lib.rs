@@ -21,6 +21,7 @@ pub mod params;
 pub mod physiology;
 pub mod plant;
 pub mod scenario;
+pub mod seconds;
 pub mod sensors;
 pub mod tendon;
 pub mod thesis;

@@ -1,6 +1,8 @@
 //! Physiological limits a trajectory can pass without any numerical failure: a tendon strain
-//! beyond rupture (10 %, Zajac; Section 5.3.2) and a fibre outside the force–length range
-//! 0.5 < lm/lo < 1.5 of (A.1), where it produces no active force.
+//! beyond rupture (10 %, Zajac; Section 5.3.2), a fibre outside the force–length range
+//! 0.5 < lm/lo < 1.5 of (A.1), where it produces no active force, and a tendon that pushes
+//! (a force below −[`COMPRESSION_LIMIT`]·Fo), which the slack guard rules out: only an
+//! importer's solver that steps over a slack event, or diverges, hands the model such a state.
 //!
 //! [`Monitor`] follows a trajectory and reports each excursion once: when it passes a limit
 //! and when it comes back.
@@ -8,11 +10,19 @@
 use crate::Muscle;
 use crate::formulation::PhysicalState;
 use crate::params::Params;
+use crate::seconds::Seconds;
 use crate::tendon::{self, RUPTURE_STRAIN};
 use std::fmt;
 
 /// The bounds of the normalised fibre length where (A.1) gives active force.
 pub const FORCE_LENGTH_RANGE: (f64, f64) = (0.5, 1.5);
+
+/// How far below zero, as a fraction of Fo, a tendon force may go before it counts as a tendon
+/// that pushes. A trajectory that locates its slack events stays within rounding of zero (the
+/// tendon turns slack at zero strain and keeps its force); 0.1 % of Fo (about 2 N) is far
+/// beyond that and far below the −12.85 N an importer that does not restart at the event
+/// reaches (issue 14).
+pub const COMPRESSION_LIMIT: f64 = 1e-3;
 
 /// A physiological limit of one muscle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,32 +31,37 @@ pub enum Limit {
     Rupture,
     /// Normalised fibre length outside [`FORCE_LENGTH_RANGE`].
     ForceLength,
+    /// Tendon force below −[`COMPRESSION_LIMIT`]·Fo.
+    Compression,
 }
 
 impl Limit {
-    const ALL: [Self; 2] = [Self::Rupture, Self::ForceLength];
+    const ALL: [Self; 3] = [Self::Rupture, Self::ForceLength, Self::Compression];
 
     fn bit(self, muscle: Muscle) -> u8 {
         let k = match self {
             Self::Rupture => 0,
             Self::ForceLength => 1,
+            Self::Compression => 2,
         };
         1 << (2 * k + muscle.index())
     }
 
-    /// The quantity the limit is on, in `s`: the strain, or lm/lo.
+    /// The quantity the limit is on, in `s`: the strain, lm/lo, or the tendon force in N.
     fn value(self, p: &Params, muscle: Muscle, s: &PhysicalState) -> f64 {
         let mp = p.muscle(muscle);
         match self {
             Self::Rupture => tendon::strain(s.tendon_length(muscle), mp.tendon_slack_length),
             Self::ForceLength => s.fiber_length[muscle.index()] / mp.optimal_length,
+            Self::Compression => s.tendon_force[muscle.index()],
         }
     }
 
-    fn beyond(self, value: f64) -> bool {
+    fn beyond(self, value: f64, fo: f64) -> bool {
         match self {
             Self::Rupture => value > RUPTURE_STRAIN,
             Self::ForceLength => !(FORCE_LENGTH_RANGE.0 < value && value < FORCE_LENGTH_RANGE.1),
+            Self::Compression => value < -COMPRESSION_LIMIT * fo,
         }
     }
 }
@@ -60,14 +75,26 @@ pub struct Excursion {
     pub entered: bool,
     /// The time of the state where the crossing was seen, in s.
     pub time: f64,
-    /// The strain, or lm/lo, there.
+    /// The strain, lm/lo, or the tendon force in N there.
     pub value: f64,
 }
 
 impl fmt::Display for Excursion {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
         let name = self.muscle.name();
-        let t = self.time;
+        let t = Seconds(self.time);
+        if !self.value.is_finite() {
+            let quantity = match self.limit {
+                Limit::Rupture => "tendon strain",
+                Limit::ForceLength => "fibre length lm/lo",
+                Limit::Compression => "tendon force",
+            };
+            return write!(
+                f,
+                "{name} {quantity} = {} is not finite at t = {t} s",
+                self.value
+            );
+        }
         match (self.limit, self.entered) {
             (Limit::Rupture, true) => write!(
                 f,
@@ -89,6 +116,22 @@ impl fmt::Display for Excursion {
             (Limit::ForceLength, false) => write!(
                 f,
                 "{name} fibre length back in the force–length range (lm/lo = {:.3} at t = {t} s)",
+                self.value
+            ),
+            (Limit::Compression, true) => write!(
+                f,
+                "{name} tendon force {:.6} N is negative at t = {t} s: a tendon cannot push. A \
+                 slack tendon keeps its force, so this state comes from a solver that stepped \
+                 over the tendon's slack event without restarting, or that diverged (Model \
+                 Exchange: restart the solver at every event that reports \
+                 valuesOfContinuousStatesChanged; the model is stiff, see the README's Model \
+                 Exchange section)",
+                self.value
+            ),
+            (Limit::Compression, false) => write!(
+                f,
+                "{name} tendon force back above −{} % of Fo ({:.6} N at t = {t} s)",
+                100.0 * COMPRESSION_LIMIT,
                 self.value
             ),
         }
@@ -114,7 +157,7 @@ impl Monitor {
 
     /// The monitor of [`Monitor::bits`]; `None` for bits no limit has.
     pub fn from_bits(bits: u8) -> Option<Self> {
-        (bits < 16).then_some(Self { beyond: bits })
+        (bits < 64).then_some(Self { beyond: bits })
     }
 
     /// Looks at the state `s` at time `t` and returns the crossings since the last look.
@@ -124,7 +167,7 @@ impl Monitor {
             for limit in Limit::ALL {
                 let value = limit.value(p, muscle, s);
                 let bit = limit.bit(muscle);
-                let beyond = limit.beyond(value);
+                let beyond = limit.beyond(value, p.muscle(muscle).max_isometric_force);
                 if beyond != (self.beyond & bit != 0) {
                     self.beyond ^= bit;
                     crossings.push(Excursion {
@@ -203,6 +246,43 @@ mod tests {
         );
         let bits = monitor.bits();
         assert_eq!(Monitor::from_bits(bits), Some(monitor));
-        assert_eq!(Monitor::from_bits(16), None);
+        assert_eq!(Monitor::from_bits(64), None);
+    }
+
+    #[test]
+    fn a_tendon_that_pushes_is_a_crossing_and_rounding_below_zero_is_not() {
+        let p = Params::default();
+        let mut monitor = Monitor::new();
+        let mut s = PhysicalState::at_rest_slack(&p, 0.0);
+        // 0.1 % of the biceps's 1950 N is 1.95 N.
+        s.tendon_force[0] = -1.9;
+        assert!(monitor.observe(&p, 0.0, &s).is_empty());
+        s.tendon_force[0] = -12.85;
+        let crossings = monitor.observe(&p, 0.083, &s);
+        assert_eq!(crossings.len(), 1, "{crossings:?}");
+        assert_eq!(crossings[0].limit, Limit::Compression);
+        let message = crossings[0].to_string();
+        assert!(
+            message.starts_with("biceps tendon force -12.850000 N is negative at t = 0.083 s"),
+            "{message}"
+        );
+        assert!(
+            message.contains("README's Model Exchange section"),
+            "{message}"
+        );
+        s.tendon_force[0] = 0.0;
+        let back = monitor.observe(&p, 0.1, &s);
+        assert!(!back[0].entered && back[0].limit == Limit::Compression);
+    }
+
+    #[test]
+    fn a_nan_fibre_length_is_reported_as_not_finite_not_as_a_range_exit() {
+        let p = Params::default();
+        let crossings = Monitor::new().observe(&p, 0.1 + 0.2, &with_biceps_fiber(&p, f64::NAN));
+        let message = crossings[0].to_string();
+        assert_eq!(
+            message,
+            "biceps fibre length lm/lo = NaN is not finite at t = 0.3 s"
+        );
     }
 }

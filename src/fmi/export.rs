@@ -321,8 +321,9 @@ pub unsafe fn number_of<M: Model>(
     }
 }
 
-/// fmi3UpdateDiscreteStates: no further iteration, no termination, no time event; the
-/// states and their nominals do not change.
+/// fmi3UpdateDiscreteStates: no further iteration, no termination, no time event, the
+/// nominals stay; valuesOfContinuousStatesChanged when the solver must restart (see
+/// [`Instance::update_discrete_states`]).
 ///
 /// # Safety
 /// As [`with`]; the output arguments are null or writable.
@@ -349,16 +350,20 @@ pub unsafe fn update_discrete_states<M: Model>(
             if flags.iter().any(|f| f.is_null()) || next_event_time.is_null() {
                 return i.error(format!("{function}: an output argument is null"));
             }
-            let status = i.update_discrete_states();
-            if status == Status::Ok {
-                for flag in flags {
-                    // SAFETY: checked non-null; writable as this function's contract.
-                    put(flag, false);
+            match i.update_discrete_states() {
+                Ok(restart) => {
+                    // In the order of `flags`: only valuesOfContinuousStatesChanged can be set.
+                    let values = [false, false, false, restart, false];
+                    for (flag, value) in flags.into_iter().zip(values) {
+                        // SAFETY: checked non-null; writable as this function's contract.
+                        put(flag, value);
+                    }
+                    // SAFETY: as above.
+                    put(next_event_time, 0.0);
+                    Status::Ok
                 }
-                // SAFETY: as above.
-                put(next_event_time, 0.0);
+                Err(status) => status,
             }
-            status
         })
     }
 }

@@ -193,8 +193,9 @@ pub unsafe fn set_continuous_states<M: Model>(
     }
 }
 
-/// fmi2NewDiscreteStates: no further iteration, no termination, no time event; the
-/// states and their nominals do not change.
+/// fmi2NewDiscreteStates: no further iteration, no termination, no time event, the
+/// nominals stay; valuesOfContinuousStatesChanged when the solver must restart (see
+/// [`Instance::update_discrete_states`]).
 ///
 /// # Safety
 /// As [`with`]; `event_info` is null or writable.
@@ -209,19 +210,21 @@ pub unsafe fn new_discrete_states<M: Model>(
             if event_info.is_null() {
                 return i.error(format!("{function}: eventInfo is null"));
             }
-            let status = i.update_discrete_states();
-            if status == Status::Ok {
-                // SAFETY: checked non-null; writable as this function's contract.
-                *event_info = fmi2EventInfo {
-                    newDiscreteStatesNeeded: 0,
-                    terminateSimulation: 0,
-                    nominalsOfContinuousStatesChanged: 0,
-                    valuesOfContinuousStatesChanged: 0,
-                    nextEventTimeDefined: 0,
-                    nextEventTime: 0.0,
-                };
+            match i.update_discrete_states() {
+                Ok(restart) => {
+                    // SAFETY: checked non-null; writable as this function's contract.
+                    *event_info = fmi2EventInfo {
+                        newDiscreteStatesNeeded: 0,
+                        terminateSimulation: 0,
+                        nominalsOfContinuousStatesChanged: 0,
+                        valuesOfContinuousStatesChanged: restart.into(),
+                        nextEventTimeDefined: 0,
+                        nextEventTime: 0.0,
+                    };
+                    Status::Ok
+                }
+                Err(status) => status,
             }
-            status
         })
     }
 }

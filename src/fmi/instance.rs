@@ -7,6 +7,7 @@
 use super::description::{Causality, Kind, LOG_CATEGORIES, Variability, Variable};
 use super::{Category, Log, Model};
 use crate::codec::{Reader, Writer};
+use crate::seconds::Seconds;
 use std::borrow::Cow;
 use std::cell::RefCell;
 use std::fmt;
@@ -1294,13 +1295,24 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return status;
         }
         let names = self.continuous().state_names();
+        let time = self.time;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let advice = self.continuous().solver_advice();
             return self.error(format!(
-                "{f}: {} (continuous state {k}) = {} is not finite; the states stay at t = {} s",
-                names[k], x[k], self.time
+                "{f}: {} (continuous state {k}) = {} is not finite; the states stay at t = {} s: \
+                 {advice}",
+                names[k],
+                x[k],
+                Seconds(time)
             ));
         }
-        let time = self.time;
+        // Outside the domain a smaller step may still succeed: a discard, as FMI recommends.
+        if let Some(reason) = self.continuous().domain_error(x) {
+            return self.discard(format!(
+                "{f}: {reason}; the states stay at t = {} s",
+                Seconds(time)
+            ));
+        }
         self.continuous().set_states(time, x);
         Status::Ok
     }
@@ -1404,17 +1416,18 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// fmi3UpdateDiscreteStates, fmi2NewDiscreteStates: the tendon modes follow the state.
-    /// Then nothing is left to report: no further iteration, no termination, no time event,
-    /// and the states and nominals stay (a mode switch changes the right-hand side only).
-    pub fn update_discrete_states(&mut self) -> Status {
+    /// No further iteration, no termination, no time event, and the states and nominals keep
+    /// their values. Returns whether the importer must restart its solver: the right-hand
+    /// side jumped (a tendon changed mode, an input was set to another value). That is
+    /// reported as valuesOfContinuousStatesChanged, the flag on which importers such as
+    /// fmusim restart; the values themselves are the same, so re-reading them is harmless.
+    pub fn update_discrete_states(&mut self) -> Result<bool, Status> {
         let f = self.names().update_discrete_states;
-        if let Err(status) = self.check_exchange(f, allowed::EVENT) {
-            return status;
-        }
+        self.check_exchange(f, allowed::EVENT)?;
         let (buffer, time) = (Buffer::default(), self.time);
-        self.continuous().update_discrete_states(time, &buffer);
+        let restart = self.continuous().update_discrete_states(time, &buffer);
         self.flush(buffer);
-        Status::Ok
+        Ok(restart)
     }
 
     /// fmi3EnterContinuousTimeMode, fmi2EnterContinuousTimeMode.
@@ -2412,7 +2425,7 @@ mod tests {
                 assert_eq!(i.exit_initialization_mode(), Status::Ok);
                 (i, messages)
             };
-            assert_eq!(i.update_discrete_states(), Status::Ok);
+            assert_eq!(i.update_discrete_states(), Ok(false));
             assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
             assert_eq!(i.state_name(), continuous);
             assert_eq!(i.set_time(0.01), Status::Ok);

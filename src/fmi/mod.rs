@@ -110,7 +110,15 @@ pub trait Continuous {
 
     fn states(&self, out: &mut [f64]);
 
-    /// Replaces the states at `time`; every value is finite.
+    /// Why the finite states `x` are outside the model's domain, naming the state; None
+    /// when the model can evaluate them.
+    fn domain_error(&self, x: &[f64]) -> Option<String>;
+
+    /// What an importer whose solver hands over states outside the domain (or not finite)
+    /// should know: the likely cause and the way out.
+    fn solver_advice(&self) -> &'static str;
+
+    /// Replaces the states at `time`; every value is finite and in the domain.
     fn set_states(&mut self, time: f64, x: &[f64]);
 
     fn nominals(&self, out: &mut [f64]);
@@ -120,8 +128,10 @@ pub trait Continuous {
     fn event_indicators(&self, out: &mut [f64]);
 
     /// Event Mode: brings the discrete state (modes) up to date with the continuous state at
-    /// `time`; the states themselves do not jump.
-    fn update_discrete_states(&mut self, time: f64, log: &dyn Log);
+    /// `time`; the states themselves do not jump. True when the right-hand side has changed
+    /// discontinuously since the last event (a mode switched, an input jumped), so that the
+    /// importer's solver must restart.
+    fn update_discrete_states(&mut self, time: f64, log: &dyn Log) -> bool;
 
     /// After an accepted integrator step at `time`.
     fn completed_integrator_step(&mut self, time: f64, log: &dyn Log);

@@ -19,6 +19,7 @@ use crate::operating_point::operating_point;
 use crate::params::{HandInertia, ModelOptions, MuscleParams, Params, PassiveForceUnits};
 use crate::physiology::{Excursion, Monitor};
 use crate::plant::{AnyPlant, Outputs, Tolerances};
+use crate::seconds::Seconds;
 use crate::sensors::SIGNAL_DESCRIPTIONS;
 use crate::sensors::output_matrix;
 use crate::{Muscle, tendon};
@@ -1279,6 +1280,20 @@ impl PlantModel {
             .expect("Model Exchange starts only with formulation = force_velocity")
     }
 
+    /// Model Exchange: whether the inputs differ from those of the last event (or of the
+    /// start), which they become. The right-hand side jumps with them.
+    fn inputs_jumped(&mut self) -> bool {
+        let inputs = self.inputs();
+        let plant = self.exchange_plant();
+        let jumped = inputs != plant.inputs();
+        if jumped {
+            plant
+                .set_inputs(inputs)
+                .expect("the store has checked every input's range");
+        }
+        jumped
+    }
+
     /// Logs the tendons whose mode differs between `before` and now, at `time`.
     /// `time` is formatted only when a tendon changed mode (every doStep calls this).
     fn log_mode_changes(&self, before: u8, time: std::fmt::Arguments, log: &dyn Log) {
@@ -1379,9 +1394,10 @@ impl Model for PlantModel {
         log.log(
             Category::Events,
             &format!(
-                "initialised: {} formulation, θ = {} rad at t = {start_time} s",
+                "initialised: {} formulation, θ = {} rad at t = {} s",
                 formulation.name(),
-                state.angle
+                state.angle,
+                Seconds(start_time)
             ),
         );
         self.limits = Monitor::new();
@@ -1415,7 +1431,11 @@ impl Model for PlantModel {
                 failure(&e)
             })?;
         log_excursions(&crossings, log);
-        self.log_mode_changes(mode_before, format_args!("before t = {t_end} s"), log);
+        self.log_mode_changes(
+            mode_before,
+            format_args!("before t = {} s", Seconds(t_end)),
+            log,
+        );
         self.outputs = self.plant.outputs();
         Ok(())
     }
@@ -1459,6 +1479,10 @@ impl Model for PlantModel {
     }
 }
 
+/// The index of the biceps tendon force among the force–velocity states; the triceps's
+/// follows.
+const TENDON_FORCE_STATE: usize = 2;
+
 /// The column of a known (a state or an input) in [A | B | ∂f/∂M].
 fn known_column(vr: u32) -> Option<usize> {
     match vr {
@@ -1489,7 +1513,12 @@ impl Continuous for PlantModel {
         let x = self.force_velocity_state();
         let mode = self.system().settled_mode(&x, before);
         self.exchange_plant().set_state(time, x, mode);
-        self.log_mode_changes(before, format_args!("at the start, t = {time} s"), log);
+        self.inputs_jumped();
+        self.log_mode_changes(
+            before,
+            format_args!("at the start, t = {} s", Seconds(time)),
+            log,
+        );
         Ok(())
     }
 
@@ -1500,6 +1529,31 @@ impl Continuous for PlantModel {
 
     fn states(&self, out: &mut [f64]) {
         out.copy_from_slice(&self.force_velocity_state());
+    }
+
+    fn domain_error(&self, x: &[f64]) -> Option<String> {
+        let p = self.plant.params();
+        Muscle::ALL.into_iter().find_map(|m| {
+            let k = TENDON_FORCE_STATE + m.index();
+            let floor = -tendon::EXP_SCALE * p.muscle(m).max_isometric_force;
+            (x[k] <= floor).then(|| {
+                format!(
+                    "{} (continuous state {k}) = {} N is outside the model's domain: no tendon \
+                     length carries a force at or below −a·Fo = {floor} N ((3.14), (5.13)). A \
+                     tendon cannot push and a slack one keeps its force: {}",
+                    self.state_names()[k],
+                    x[k],
+                    self.solver_advice()
+                )
+            })
+        })
+    }
+
+    fn solver_advice(&self) -> &'static str {
+        "the importer's solver has diverged. The plant is stiff: its fibre-velocity modes \
+         reach about 750 /s at rest and 3 700 /s at full activation, so an explicit method needs \
+         steps well below 1 ms; use a stiff solver (CVODE's BDF) or co-simulation, which \
+         integrates with the FMU's own error control (see the README's Model Exchange section)"
     }
 
     fn set_states(&mut self, time: f64, x: &[f64]) {
@@ -1522,14 +1576,17 @@ impl Continuous for PlantModel {
         out.copy_from_slice(&self.guards());
     }
 
-    fn update_discrete_states(&mut self, time: f64, log: &dyn Log) {
+    fn update_discrete_states(&mut self, time: f64, log: &dyn Log) -> bool {
         let before = self.plant.mode();
         let x = self.force_velocity_state();
         let mode = self.system().settled_mode(&x, before);
         if mode != before {
             self.exchange_plant().set_state(time, x, mode);
-            self.log_mode_changes(before, format_args!("at t = {time} s"), log);
+            self.log_mode_changes(before, format_args!("at t = {} s", Seconds(time)), log);
         }
+        // Both before `||`: the inputs of this event must be recorded either way.
+        let inputs_jumped = self.inputs_jumped();
+        mode != before || inputs_jumped
     }
 
     fn completed_integrator_step(&mut self, time: f64, log: &dyn Log) {
@@ -1762,8 +1819,42 @@ mod tests {
         model.set_states(0.0, &x);
         model.event_indicators(&mut z);
         assert!(z[1] > 0.0);
-        model.update_discrete_states(0.0, &Quiet);
+        assert!(model.update_discrete_states(0.0, &Quiet), "a mode switch");
         assert_eq!(model.plant.mode(), 0);
+        assert!(!model.update_discrete_states(0.0, &Quiet), "nothing new");
+        // An input set to another value between events makes the right-hand side jump; one
+        // set back to the value of the last event does not.
+        model.set_float64(U1, 0.5);
+        assert!(model.update_discrete_states(0.0, &Quiet), "u1 jumped");
+        model.set_float64(U1, 0.25);
+        model.set_float64(U1, 0.5);
+        assert!(
+            !model.update_discrete_states(0.0, &Quiet),
+            "u1 as at the last event"
+        );
+    }
+
+    #[test]
+    fn a_tendon_force_below_minus_a_fo_is_outside_the_domain() {
+        let mut model = PlantModel::new();
+        model.initialize(0.0, &Quiet).unwrap();
+        model.start(0.0, &Quiet).unwrap();
+        let mut x = [0.0; 8];
+        model.states(&mut x);
+        assert_eq!(model.domain_error(&x), None);
+        // −a·Fo = −0.405671 × 2200 N for the triceps; just above it the law still inverts.
+        x[3] = -0.405671 * 2200.0 * (1.0 - 1e-12);
+        assert_eq!(model.domain_error(&x), None);
+        x[3] = -900.0;
+        let message = model.domain_error(&x).unwrap();
+        assert!(
+            message.starts_with("triceps.tendon_force (continuous state 3) = -900 N is outside"),
+            "{message}"
+        );
+        assert!(
+            message.contains("README's Model Exchange section"),
+            "{message}"
+        );
     }
 
     #[test]

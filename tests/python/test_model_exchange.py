@@ -14,6 +14,10 @@
   fmi3GetAdjointDerivative gives their transpose.
 - Model Exchange with another formulation fails at fmi3ExitInitializationMode with a
   message that names ``formulation``.
+- An importer that restarts its solver only when an event reports
+  valuesOfContinuousStatesChanged (fmusim's rule) integrates every scenario right: each
+  tendon mode switch and input jump reports it. A state outside the model's domain is
+  discarded with a message that names it.
 """
 
 from __future__ import annotations
@@ -109,6 +113,105 @@ def test_slack_events_happen_where_the_reference_locates_them(fmu, reference, sc
     error = np.abs(np.array(state_events) - np.array(switches))
     assert np.median(error) < 1e-6, error
     assert error.max() < 1e-4, error
+
+
+class _RestartOnlyWhenTold:
+    """fmpy's CVode loop with fmusim's rule (FMI3MESimulation.c of the Reference-FMUs):
+    after an event the solver restarts only if an fmi3UpdateDiscreteStates or
+    fmi2NewDiscreteStates call of that event reported valuesOfContinuousStatesChanged or
+    nominalsOfContinuousStatesChanged. fmpy itself restarts after every event."""
+
+    def __init__(self, monkeypatch):
+        from fmpy import sundials
+
+        self.told = False
+        self.restarts = self.skipped = 0
+        for kind, method in [(FMU3Model, "updateDiscreteStates"), (FMU2Model, "newDiscreteStates")]:
+            monkeypatch.setattr(kind, method, self._recording(getattr(kind, method)))
+        original_reset = sundials.CVodeSolver.reset
+
+        def reset(solver, time):
+            if self.told:
+                self.restarts += 1
+                original_reset(solver, time)
+            else:
+                self.skipped += 1
+            self.told = False
+
+        monkeypatch.setattr(sundials.CVodeSolver, "reset", reset)
+
+    def _recording(self, update):
+        def recorded(fmu):
+            flags = update(fmu)
+            # (needed, terminate, nominals changed, values changed, next time defined, time)
+            self.told |= bool(flags[2] or flags[3])
+            return flags
+
+        return recorded
+
+
+@pytest.mark.parametrize("rtol", [1e-8, 1e-10])
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_an_importer_that_restarts_only_when_told_integrates_right(
+    fmu, monkeypatch, scenario, rtol
+):
+    cs = _simulate(fmu, scenario, "CoSimulation")
+    rule = _RestartOnlyWhenTold(monkeypatch)
+    me = _simulate(fmu, scenario, "ModelExchange", solver="CVode", relative_tolerance=rtol)
+    assert rule.restarts > 0, "tendon events and input jumps ask for a restart"
+    # With restarts at the mode switches CVode's own error is what remains: 3.9e-6 rad at
+    # 1e-8 measured with an fmusim that restarts at every event (issue 14). Integrating over
+    # a switch without a restart leaves a tendon pushing with −12.85 N and θ off by 1e-2.
+    assert min(me["biceps.tendon_force"].min(), me["triceps.tendon_force"].min()) > -1e-6
+    ms = np.round(me["time"] * 1000)
+    on_grid = np.abs(me["time"] * 1000 - ms) < 1e-6
+    _, first = np.unique(ms[on_grid], return_index=True)
+    me_theta = me["elbow.angle"][on_grid][first]
+    assert np.abs(me_theta - cs["elbow.angle"]).max() < 1e-5
+
+
+def test_a_state_outside_the_domain_is_discarded_with_a_message(fmu):
+    from ctypes import c_double
+
+    md = read_model_description(str(fmu))
+    messages = []
+
+    def log(environment, *args):
+        messages.append(args[-1].decode())
+
+    kind = FMU3Model if md.fmiVersion == "3.0" else FMU2Model
+    instance = kind(guid=md.guid, unzipDirectory=extract(str(fmu)),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="domain")
+    if md.fmiVersion == "3.0":
+        instance.instantiate(logMessage=log)
+        instance.enterInitializationMode(startTime=0.0)
+        instance.exitInitializationMode()
+        instance.updateDiscreteStates()
+    else:
+        instance.instantiate()
+        instance.setupExperiment(startTime=0.0)
+        instance.enterInitializationMode()
+        instance.exitInitializationMode()
+        instance.newDiscreteStates()
+    instance.enterContinuousTimeMode()
+    x = (c_double * 8)()
+    instance.getContinuousStates(x, 8)
+    before = list(x)
+    bad = (c_double * 8)(*before)
+    # −a·Fo of the triceps is −0.405671 × 2200 N = −892.5 N: no tendon length carries less.
+    bad[STATES.index("triceps.tendon_force")] = -1000.0
+    with pytest.raises(FMICallException) as raised:
+        instance.setContinuousStates(bad, 8)
+    assert raised.value.status == 2, "fmi3Discard / fmi2Discard"
+    instance.getContinuousStates(x, 8)
+    assert list(x) == before, "nothing was applied"
+    if md.fmiVersion == "3.0":
+        text = " ".join(messages)
+        assert ("triceps.tendon_force (continuous state 3) = -1000 N is outside the model's "
+                "domain") in text, messages
+        assert "README's Model Exchange section" in text, messages
+    instance.terminate()
+    instance.freeInstance()
 
 
 def _instance(fmu, interface: str):
