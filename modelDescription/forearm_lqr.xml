@@ -30,6 +30,21 @@
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
+    <Unit name="1/rad">
+      <BaseUnit rad="-1"/>
+    </Unit>
+    <Unit name="s/rad">
+      <BaseUnit s="1" rad="-1"/>
+    </Unit>
+    <Unit name="1/N">
+      <BaseUnit kg="-1" m="-1" s="2"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" unit="s"/>
@@ -42,6 +57,11 @@
     <Float64Type name="TranslationalDampingConstant" unit="kg/s"/>
     <Float64Type name="Force" unit="N"/>
     <Float64Type name="Angle" unit="rad"/>
+    <Float64Type name="GainPerAngle" unit="1/rad"/>
+    <Float64Type name="GainPerAngularVelocity" unit="s/rad"/>
+    <Float64Type name="GainPerForce" unit="1/N"/>
+    <Float64Type name="GainPerVelocity" unit="s/m"/>
+    <Float64Type name="AngularVelocity" unit="rad/s"/>
     <EnumerationType name="PassiveForceUnits" description="Scale of the parallel elastic force Fpe (3.25)">
       <Item name="newtons" value="1" description="Fpe in N, as the thesis's code adds it"/>
       <Item name="max_isometric_force" value="2" description="Fpe as a fraction of Fo, as the thesis's text reads"/>
@@ -108,28 +128,28 @@
     <Float64 name="u_min" valueReference="504" description="Lower limit of the excitations (excitation cannot be negative)" causality="parameter" variability="fixed" initial="exact" declaredType="Dimensionless" min="0.0" max="1.0" start="0.0"/>
     <Float64 name="u_max" valueReference="505" description="Upper limit of the excitations" causality="parameter" variability="fixed" initial="exact" declaredType="Dimensionless" min="0.0" max="1.0" start="1.0"/>
     <Float64 name="operating_angle" valueReference="506" description="Forearm angle θn of the operating point held (0: horizontal, the thesis's)" causality="parameter" variability="fixed" initial="exact" declaredType="Angle" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
-    <Float64 name="K[1,1]" valueReference="600" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[1,2]" valueReference="601" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[1,3]" valueReference="602" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[1,4]" valueReference="603" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[1,5]" valueReference="604" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[1,6]" valueReference="605" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
+    <Float64 name="K[1,1]" valueReference="600" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerAngle"/>
+    <Float64 name="K[1,2]" valueReference="601" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerAngularVelocity"/>
+    <Float64 name="K[1,3]" valueReference="602" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerForce"/>
+    <Float64 name="K[1,4]" valueReference="603" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerForce"/>
+    <Float64 name="K[1,5]" valueReference="604" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerVelocity"/>
+    <Float64 name="K[1,6]" valueReference="605" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerVelocity"/>
     <Float64 name="K[1,7]" valueReference="606" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
     <Float64 name="K[1,8]" valueReference="607" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[2,1]" valueReference="608" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[2,2]" valueReference="609" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[2,3]" valueReference="610" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[2,4]" valueReference="611" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[2,5]" valueReference="612" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="K[2,6]" valueReference="613" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
+    <Float64 name="K[2,1]" valueReference="608" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerAngle"/>
+    <Float64 name="K[2,2]" valueReference="609" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerAngularVelocity"/>
+    <Float64 name="K[2,3]" valueReference="610" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerForce"/>
+    <Float64 name="K[2,4]" valueReference="611" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerForce"/>
+    <Float64 name="K[2,5]" valueReference="612" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerVelocity"/>
+    <Float64 name="K[2,6]" valueReference="613" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="GainPerVelocity"/>
     <Float64 name="K[2,7]" valueReference="614" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
     <Float64 name="K[2,8]" valueReference="615" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="x_op[1]" valueReference="620" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="x_op[2]" valueReference="621" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="x_op[3]" valueReference="622" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="x_op[4]" valueReference="623" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="x_op[5]" valueReference="624" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
-    <Float64 name="x_op[6]" valueReference="625" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
+    <Float64 name="x_op[1]" valueReference="620" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Angle"/>
+    <Float64 name="x_op[2]" valueReference="621" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="x_op[3]" valueReference="622" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Force"/>
+    <Float64 name="x_op[4]" valueReference="623" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Force"/>
+    <Float64 name="x_op[5]" valueReference="624" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Velocity"/>
+    <Float64 name="x_op[6]" valueReference="625" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Velocity"/>
     <Float64 name="x_op[7]" valueReference="626" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
     <Float64 name="x_op[8]" valueReference="627" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>
     <Float64 name="u_op[1]" valueReference="630" description="Operating point excitation un1 of the biceps" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Dimensionless"/>

@@ -30,6 +30,21 @@
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
+    <Unit name="1/rad">
+      <BaseUnit rad="-1"/>
+    </Unit>
+    <Unit name="s/rad">
+      <BaseUnit s="1" rad="-1"/>
+    </Unit>
+    <Unit name="1/N">
+      <BaseUnit kg="-1" m="-1" s="2"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="Time">
@@ -61,6 +76,21 @@
     </SimpleType>
     <SimpleType name="Angle">
       <Real quantity="Angle" unit="rad"/>
+    </SimpleType>
+    <SimpleType name="GainPerAngle">
+      <Real quantity="GainPerAngle" unit="1/rad"/>
+    </SimpleType>
+    <SimpleType name="GainPerAngularVelocity">
+      <Real quantity="GainPerAngularVelocity" unit="s/rad"/>
+    </SimpleType>
+    <SimpleType name="GainPerForce">
+      <Real quantity="GainPerForce" unit="1/N"/>
+    </SimpleType>
+    <SimpleType name="GainPerVelocity">
+      <Real quantity="GainPerVelocity" unit="s/m"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s"/>
     </SimpleType>
     <SimpleType name="PassiveForceUnits" description="Scale of the parallel elastic force Fpe (3.25)">
       <Enumeration>
@@ -219,22 +249,22 @@
       <Real declaredType="Angle" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,1]" valueReference="600" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerAngle"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,2]" valueReference="601" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerAngularVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,3]" valueReference="602" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerForce"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,4]" valueReference="603" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerForce"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,5]" valueReference="604" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,6]" valueReference="605" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="K[1,7]" valueReference="606" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Dimensionless"/>
@@ -243,22 +273,22 @@
       <Real declaredType="Dimensionless"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,1]" valueReference="608" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerAngle"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,2]" valueReference="609" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerAngularVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,3]" valueReference="610" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerForce"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,4]" valueReference="611" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerForce"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,5]" valueReference="612" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,6]" valueReference="613" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="GainPerVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="K[2,7]" valueReference="614" description="LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Dimensionless"/>
@@ -267,22 +297,22 @@
       <Real declaredType="Dimensionless"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[1]" valueReference="620" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="Angle"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[2]" valueReference="621" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="AngularVelocity"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[3]" valueReference="622" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[4]" valueReference="623" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="Force"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[5]" valueReference="624" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="Velocity"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[6]" valueReference="625" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Dimensionless"/>
+      <Real declaredType="Velocity"/>
     </ScalarVariable>
     <ScalarVariable name="x_op[7]" valueReference="626" description="Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Dimensionless"/>

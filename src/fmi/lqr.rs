@@ -101,6 +101,7 @@ const fn calculated(
     name: &'static str,
     value_reference: u32,
     description: &'static str,
+    quantity: &'static Quantity,
 ) -> Variable {
     variable(
         name,
@@ -109,9 +110,34 @@ const fn calculated(
         Causality::CalculatedParameter,
         Variability::Fixed,
         Some(Initial::Calculated),
-        float(&q::DIMENSIONLESS, None, f64::NAN, f64::NAN),
+        float(quantity, None, f64::NAN, f64::NAN),
     )
 }
+
+/// The quantities of the force–velocity states [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2].
+const STATE_QUANTITIES: [&Quantity; 8] = [
+    &q::ANGLE,
+    &q::ANGULAR_VELOCITY,
+    &q::FORCE,
+    &q::FORCE,
+    &q::VELOCITY,
+    &q::VELOCITY,
+    &q::DIMENSIONLESS,
+    &q::DIMENSIONLESS,
+];
+
+/// The quantities of K's columns: K maps a state deviation onto a dimensionless
+/// excitation, so column j has the inverse unit of state j.
+const GAIN_QUANTITIES: [&Quantity; 8] = [
+    &q::GAIN_PER_ANGLE,
+    &q::GAIN_PER_ANGULAR_VELOCITY,
+    &q::GAIN_PER_FORCE,
+    &q::GAIN_PER_FORCE,
+    &q::GAIN_PER_VELOCITY,
+    &q::GAIN_PER_VELOCITY,
+    &q::DIMENSIONLESS,
+    &q::DIMENSIONLESS,
+];
 
 const fn signal(k: usize) -> Variable {
     const NAMES: [&str; 8] = ["y1", "y2", "y3", "y4", "y5", "y6", "y7", "y8"];
@@ -248,6 +274,7 @@ const fn gain(i: usize, j: usize) -> Variable {
         NAMES[i][j],
         GAIN + (8 * i + j) as u32,
         "LQR gain K = R⁻¹BᵀP on the state [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (SI units)",
+        GAIN_QUANTITIES[j],
     )
 }
 
@@ -259,6 +286,7 @@ const fn operating_state(k: usize) -> Variable {
         NAMES[k],
         X_OP + k as u32,
         "Operating point xn: θ (rad), θ̇ (rad/s), Ft1, Ft2 (N), l̇m1, l̇m2 (m/s), a1, a2",
+        STATE_QUANTITIES[k],
     )
 }
 
@@ -291,11 +319,13 @@ const CALCULATED: [Variable; 26] = [
         "u_op[1]",
         U_OP,
         "Operating point excitation un1 of the biceps",
+        &q::DIMENSIONLESS,
     ),
     calculated(
         "u_op[2]",
         U_OP + 1,
         "Operating point excitation un2 of the triceps",
+        &q::DIMENSIONLESS,
     ),
 ];
 

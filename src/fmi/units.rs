@@ -88,3 +88,25 @@ pub const RATE: Quantity = Quantity {
     name: "Rate",
     unit: &PER_SECOND,
 };
+
+pub const PER_RADIAN: Unit = unit("1/rad", 0, 0, 0, -1);
+pub const SECOND_PER_RADIAN: Unit = unit("s/rad", 0, 0, 1, -1);
+pub const PER_NEWTON: Unit = unit("1/N", -1, -1, 2, 0);
+pub const SECOND_PER_METRE: Unit = unit("s/m", 0, -1, 1, 0);
+/// Feedback gains from a state deviation onto a dimensionless excitation.
+pub const GAIN_PER_ANGLE: Quantity = Quantity {
+    name: "GainPerAngle",
+    unit: &PER_RADIAN,
+};
+pub const GAIN_PER_ANGULAR_VELOCITY: Quantity = Quantity {
+    name: "GainPerAngularVelocity",
+    unit: &SECOND_PER_RADIAN,
+};
+pub const GAIN_PER_FORCE: Quantity = Quantity {
+    name: "GainPerForce",
+    unit: &PER_NEWTON,
+};
+pub const GAIN_PER_VELOCITY: Quantity = Quantity {
+    name: "GainPerVelocity",
+    unit: &SECOND_PER_METRE,
+};
