@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import subprocess
 import xml.etree.ElementTree as ET
+import zipfile
+from datetime import datetime, timezone
 from pathlib import Path
 
 import pytest
@@ -41,3 +44,34 @@ def test_every_variable_has_a_description_and_every_real_a_unit(file):
     assert not missing, f"{file}: no description: {missing}"
     no_unit = [name for name, _, unit, real in found if real and not unit]
     assert not no_unit, f"{file}: no unit: {no_unit}"
+
+
+#: The units of the force–velocity states [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (model.md).
+STATE_UNITS = ["rad", "rad/s", "N", "N", "m/s", "m/s", "1", "1"]
+#: K maps a state deviation onto an excitation (unit 1): column j has 1/unit of state j.
+GAIN_UNITS = ["1/rad", "s/rad", "1/N", "1/N", "s/m", "s/m", "1", "1"]
+
+
+@pytest.mark.parametrize("file", ["forearm_lqr.xml", "forearm_lqr_fmi2.xml"])
+def test_the_controller_design_carries_the_units_of_the_states(file):
+    units = {name: unit for name, _, unit, _ in variables(ET.parse(DESCRIPTIONS / file).getroot())}
+    for j in range(8):
+        assert units[f"x_op[{j + 1}]"] == STATE_UNITS[j]
+        for i in range(2):
+            assert units[f"K[{i + 1},{j + 1}]"] == GAIN_UNITS[j]
+    assert units["u_op[1]"] == units["u_op[2]"] == "1"
+
+
+def test_packages_carry_the_commit_date_as_generation_date(plant_fmu, plant_fmu2, lqr_fmu):
+    committed = subprocess.run(
+        ["git", "log", "-1", "--format=%ct"], capture_output=True, text=True, check=True,
+        cwd=DESCRIPTIONS.parent,
+    ).stdout.strip()
+    expected = datetime.fromtimestamp(int(committed), timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    for fmu in [plant_fmu, plant_fmu2, lqr_fmu]:
+        with zipfile.ZipFile(fmu) as archive:
+            root = ET.fromstring(archive.read("modelDescription.xml"))
+        assert root.get("generationDateAndTime") == expected, fmu
+    # The checked-in descriptions leave it out: they would change at every commit.
+    for file in FILES:
+        assert ET.parse(DESCRIPTIONS / file).getroot().get("generationDateAndTime") is None

@@ -140,7 +140,7 @@ pub fn package_all() -> Result<Vec<PathBuf>, String> {
 
 fn package(fmu: &Fmu, standard: Standard, out_dir: &Path) -> Result<PathBuf, String> {
     let identifier = fmu.description.model_identifier;
-    let xml = checked_model_description(fmu, standard)?;
+    let xml = with_generation_date(&checked_model_description(fmu, standard)?);
     let library = root().join(format!("target/release/lib{identifier}.so"));
     let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let path = out_dir.join(format!("{identifier}{}.fmu", standard.suffix()));
@@ -165,6 +165,38 @@ fn package(fmu: &Fmu, standard: Standard, out_dir: &Path) -> Result<PathBuf, Str
         .map_err(|e| format!("{}: {e}", path.display()))?;
     println!("packaged {}", path.display());
     Ok(path)
+}
+
+/// The attribute after which the packaged descriptions carry their generationDateAndTime.
+const GENERATION_TOOL: &str = r#"generationTool="forearm (cargo xtask)""#;
+
+/// `xml` with generationDateAndTime set to the date of the commit checked out, in UTC, so
+/// that one commit always packages the same bytes (the zip entries carry no time of their
+/// own). The checked-in descriptions leave it out: they would drift at every commit. Outside
+/// a git checkout the packages leave it out too.
+fn with_generation_date(xml: &str) -> String {
+    let date = Command::new("git")
+        .current_dir(root())
+        .env("TZ", "UTC")
+        .args([
+            "log",
+            "-1",
+            "--date=format-local:%Y-%m-%dT%H:%M:%SZ",
+            "--format=%cd",
+        ])
+        .output()
+        .ok()
+        .filter(|out| out.status.success())
+        .map(|out| String::from_utf8_lossy(&out.stdout).trim().to_owned())
+        .filter(|date| !date.is_empty());
+    match date {
+        Some(date) => xml.replacen(
+            GENERATION_TOOL,
+            &format!(r#"{GENERATION_TOOL} generationDateAndTime="{date}""#),
+            1,
+        ),
+        None => xml.to_owned(),
+    }
 }
 
 fn escape(text: &str) -> String {
