@@ -1551,7 +1551,7 @@ impl Continuous for PlantModel {
 
     fn solver_advice(&self) -> &'static str {
         "the importer's solver has diverged. The plant is stiff: its fibre-velocity modes \
-         reach about 750 /s at rest and 3 700 /s at full activation, so an explicit method needs \
+         reach about 750 /s at rest and 6 000 /s at full activation, so an explicit method needs \
          steps well below 1 ms; use a stiff solver (CVODE's BDF) or co-simulation, which \
          integrates with the FMU's own error control (see the README's Model Exchange section)"
     }
