@@ -44,7 +44,7 @@ impl Standard {
     pub const ALL: [Self; 2] = [Self::Fmi3, Self::Fmi2];
 
     /// What the FMU's file names add to the model identifier.
-    fn suffix(self) -> &'static str {
+    pub fn suffix(self) -> &'static str {
         match self {
             Self::Fmi3 => "",
             Self::Fmi2 => "_fmi2",

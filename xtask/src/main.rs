@@ -2,6 +2,7 @@
 
 mod bench;
 mod control;
+mod cross_check;
 mod figures;
 mod fmu;
 mod master;
@@ -106,6 +107,19 @@ enum Task {
     Fmu,
     /// Write modelDescription/*.xml (FMI 3 and FMI 2) from the FMUs' variable tables.
     ModelDescriptions,
+    /// Lay the FMUs out as FMI Cross-Check results (fmus/<version>/<cs|me>/<platform>/…)
+    /// with their inputs, independent references and options.
+    CrossCheck {
+        /// Directory of the packages (forearm_plant.fmu, forearm_plant_fmi2.fmu, …); the
+        /// native target/fmu/, freshly packaged, if absent.
+        #[arg(long)]
+        fmus: Option<PathBuf>,
+        /// Only these platforms of the packages' binaries/ (repeatable); all if absent.
+        #[arg(long)]
+        platform: Vec<String>,
+        #[arg(long, default_value = "target/cross-check")]
+        out: PathBuf,
+    },
     /// Run every test suite: formatting, lints, Rust tests, Python tests.
     Test,
     /// A parameter study of the FMUs on Dask, described by a study file (docs/sweeps.md).
@@ -164,6 +178,11 @@ fn main() -> ExitCode {
         Task::Linearization { out } => control::linearization(&out),
         Task::Fmu => fmu::package_all().map(|_| ()),
         Task::ModelDescriptions => fmu::write_model_descriptions(),
+        Task::CrossCheck {
+            fmus,
+            platform,
+            out,
+        } => cross_check::run(fmus.as_deref(), &platform, &out).map(|_| ()),
         Task::Test => suite::run(),
         Task::Sweep(args) => sweep::run(&args),
         Task::Bench { out, peers } => bench::run(&bench::Options { out, peers }),
