@@ -1,9 +1,12 @@
 """The closed loop of both FMUs in ecospy, an importer the project does not write.
 
-ecospy (Ecos, a C++ co-simulation engine on FMI Library) couples the plant's y1 … y8 to the
-controller and the controller's u1, u2 back to the plant, with the plant started where the
-issue's user started it: ``initial.elbow.angle`` = 0.2 rad, held there (the default
-``initialization = equilibrium``), the controller bringing it back to its operating point.
+ecospy (Ecos, a C++ co-simulation engine on its own FMI loader, fmi4c) couples the plant's
+y1 … y8 to the controller and the controller's u1, u2 back to the plant, with the plant
+started where the issue's user started it: ``initial.elbow.angle`` = 0.2 rad, held there (the
+default ``initialization = equilibrium``), the controller bringing it back to its operating
+point. Ecos prints "Function "fmi3GetVersion" is not provided by this FMU" for the FMI 3
+packages: that is fmi4c's placeholder for a function it has not bound; both libraries do
+export fmi3GetVersion (nm -D).
 
 Ecos's fixed-step algorithm (src/ecos/algorithm/fixed_step_algorithm.cpp and
 src/ecos/simulation.cpp, v0.7) is a Jacobi scheme on buffered values: every instance applies
