@@ -16,7 +16,15 @@ fmusim (FMI 3 and FMI 2, on the command line as a user runs it):
   missed tendon event moves θ by 1e-3 rad or more), and the FMI 2 run is the FMI 3 run to
   the last printed digit (one binary behind both model descriptions);
 - the controller in co-simulation applies u = sat(un − K (x − xn)) with the independent design
-  of test_closed_loop.py (finite differences of the reference, scipy's Riccati solver).
+  of test_closed_loop.py (finite differences of the reference, scipy's Riccati solver);
+- Model Exchange with CVODE at rtol 1e-6, 1e-8 and 1e-10 on every scenario: no failure, no
+  tendon force below −1e-6 N, and θ within 1e-5 rad of fmusim's own co-simulation at every
+  output point at 1e-8 and 1e-10. fmusim re-initialises CVODE only when an event reports
+  valuesOfContinuousStatesChanged, and CVODE steps past output points and input events (no
+  stop time), so the FMU has to say when an event makes the right-hand side jump. At 1e-6
+  CVODE's own error dominates (7.9e-5 rad measured by the issue with a CVODE restarted at
+  every event); it is held to 1e-3 rad, ten times below what an integration across an
+  unannounced tendon switch costs (1e-2 rad, issue 14).
 
 FMU Compliance Checker (FMI 1 and 2 only: it rejects fmiVersion 3.0): both FMI 2 FMUs,
 co-simulation and (plant) Model Exchange, at the FMUs' DefaultExperiment step of 1 ms, report
@@ -46,6 +54,8 @@ VERSIONS = ("3.0", "2.0")
 INTERVAL = 1e-3
 #: θ of the co-simulation against the reference model (see the module docstring).
 CS_ANGLE_TOLERANCE = 1e-7
+#: θ of Model Exchange against co-simulation, per CVODE tolerance (module docstring).
+ME_ANGLE_TOLERANCE = {1e-6: 1e-3, 1e-8: 1e-5, 1e-10: 1e-5}
 #: The most negative tendon force an event located to CVODE's accuracy leaves, in N.
 FORCE_FLOOR = -1e-6
 RECORDED = ("elbow.angle", "biceps.tendon_force", "triceps.tendon_force")
@@ -228,6 +238,32 @@ def test_fmusim_runs_the_controller(fmusim, packages, version, tmp_path):
           f"(bound {bound.min():.1e} … {bound.max():.1e}); rows at a limit: u1 {limited[0]:.2f}, u2 {limited[1]:.2f}")
     assert np.all(limited > 0.1) and np.all(limited < 0.9), "the path meets the limits and leaves them"
     assert np.all(error <= bound)
+
+
+@pytest.mark.parametrize("tolerance", sorted(ME_ANGLE_TOLERANCE, reverse=True))
+@pytest.mark.parametrize("scenario", SCENARIOS)
+@pytest.mark.parametrize("version", VERSIONS)
+def test_fmusim_model_exchange_with_cvode(fmusim, packages, co_simulation, version, scenario, tolerance, tmp_path):
+    cs = co_simulation(version, scenario).on_grid("elbow.angle")
+    arguments = ["--interface-type", "me", "--solver", "cvode", "--tolerance", repr(tolerance)]
+    arguments += scenario_arguments(scenario, tmp_path)
+    me = run_fmusim(fmusim, packages["plant", version], tmp_path, "me", arguments)
+    assert me["time"][-1] == pytest.approx(rm.SCENARIO_DURATION, abs=1e-12)
+    forces = {name: me[name].min() for name in RECORDED[1:]}
+    theta = me.on_grid("elbow.angle")
+    # fmusim takes an event within 1e-5 s of a grid point for that point (FMIIsClose) and
+    # records the event's time instead; every other grid point is compared.
+    assert len(theta) > 2990
+    error = {k: abs(value - cs[k]) for k, value in theta.items()}
+    worst = max(error, key=error.get)
+    print(
+        f"fmusim ME cvode {tolerance:g} {version} {scenario}: max |θ_ME − θ_CS| = {error[worst]:.2e} rad "
+        f"at {worst * INTERVAL:.3f} s over {len(theta)} points; min Ft1 = {forces[RECORDED[1]]:.3g} N, "
+        f"min Ft2 = {forces[RECORDED[2]]:.3g} N"
+    )
+    for name, least in forces.items():
+        assert least > FORCE_FLOOR, f"{name} = {least} N"
+    assert error[worst] < ME_ANGLE_TOLERANCE[tolerance]
 
 
 #: Interfaces the checker runs on each FMI 2 package (the controller has no Model Exchange).
