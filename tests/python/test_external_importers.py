@@ -21,10 +21,11 @@ fmusim (FMI 3 and FMI 2, on the command line as a user runs it):
   tendon force below −1e-6 N, and θ within 1e-5 rad of fmusim's own co-simulation at every
   output point at 1e-8 and 1e-10. fmusim re-initialises CVODE only when an event reports
   valuesOfContinuousStatesChanged, and CVODE steps past output points and input events (no
-  stop time), so the FMU has to say when an event makes the right-hand side jump. At 1e-6
-  CVODE's own error dominates (7.9e-5 rad measured by the issue with a CVODE restarted at
-  every event); it is held to 1e-3 rad, ten times below what an integration across an
-  unannounced tendon switch costs (1e-2 rad, issue 14).
+  stop time), so the FMU has to say when an event makes the right-hand side jump. Measured
+  (FMI 3 = FMI 2, worst scenario): 2.6e-7 rad at 1e-8, 1.4e-8 at 1e-10, forces above −1e-10 N.
+  At 1e-6 CVODE's own error dominates: 1.9e-5 rad measured (7.9e-5 in issue 14 with an fmusim
+  that restarts CVODE at every event); it is held to 2e-4 rad, still fifty times below what an
+  integration across an unannounced tendon switch costs (1e-2 rad, issue 14).
 
 FMU Compliance Checker (FMI 1 and 2 only: it rejects fmiVersion 3.0): both FMI 2 FMUs,
 co-simulation and (plant) Model Exchange, at the FMUs' DefaultExperiment step of 1 ms, report
@@ -55,7 +56,7 @@ INTERVAL = 1e-3
 #: θ of the co-simulation against the reference model (see the module docstring).
 CS_ANGLE_TOLERANCE = 1e-7
 #: θ of Model Exchange against co-simulation, per CVODE tolerance (module docstring).
-ME_ANGLE_TOLERANCE = {1e-6: 1e-3, 1e-8: 1e-5, 1e-10: 1e-5}
+ME_ANGLE_TOLERANCE = {1e-6: 2e-4, 1e-8: 1e-5, 1e-10: 1e-5}
 #: The most negative tendon force an event located to CVODE's accuracy leaves, in N.
 FORCE_FLOOR = -1e-6
 RECORDED = ("elbow.angle", "biceps.tendon_force", "triceps.tendon_force")
