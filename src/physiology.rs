@@ -122,8 +122,9 @@ impl fmt::Display for Excursion {
                 f,
                 "{name} tendon force {:.6} N is negative at t = {t} s: a tendon cannot push. A \
                  slack tendon keeps its force, so this state comes from a solver that stepped \
-                 over the tendon's slack event without restarting, or that diverged (Model \
-                 Exchange: restart the solver at every event that reports \
+                 past the tendon's slack event (a fixed step that overshoots it, or no restart \
+                 at it) or that diverged (Model Exchange: locate the event indicators' zeros \
+                 and restart the solver at every event that reports \
                  valuesOfContinuousStatesChanged; the model is stiff, see the README's Model \
                  Exchange section)",
                 self.value

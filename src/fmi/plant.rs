@@ -1539,7 +1539,7 @@ impl Continuous for PlantModel {
             (x[k] <= floor).then(|| {
                 format!(
                     "{} (continuous state {k}) = {} N is outside the model's domain: no tendon \
-                     length carries a force at or below −a·Fo = {floor} N ((3.14), (5.13)). A \
+                     length carries a force at or below −a·Fo = {floor:.4} N ((3.14), (5.13)). A \
                      tendon cannot push and a slack one keeps its force: {}",
                     self.state_names()[k],
                     x[k],
