@@ -19,10 +19,11 @@ pub const FORCE_LENGTH_RANGE: (f64, f64) = (0.5, 1.5);
 
 /// How far below zero, as a fraction of Fo, a tendon force may go before it counts as a tendon
 /// that pushes. A trajectory that locates its slack events stays within rounding of zero (the
-/// tendon turns slack at zero strain and keeps its force); 0.1 % of Fo (about 2 N) is far
-/// beyond that and far below the −12.85 N an importer that does not restart at the event
-/// reaches (issue 14).
-pub const COMPRESSION_LIMIT: f64 = 1e-3;
+/// tendon turns slack at zero strain and keeps its force): −1.2e-6 N in the FMU's
+/// co-simulation at rtol 1e-6, above −1e-9 N in CVODE's Model Exchange runs. 1e-5 of Fo
+/// (about 0.02 N) is far below that, and above the −0.25 N to −12.85 N that an importer which
+/// does not restart at the events reaches (issue 14).
+pub const COMPRESSION_LIMIT: f64 = 1e-5;
 
 /// A physiological limit of one muscle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -120,30 +121,27 @@ impl fmt::Display for Excursion {
             ),
             (Limit::Compression, true) => write!(
                 f,
-                "{name} tendon force {:.6} N is negative at t = {t} s: a tendon cannot push. A \
-                 slack tendon keeps its force, so this state comes from a solver that stepped \
-                 past the tendon's slack event (a fixed step that overshoots it, or no restart \
-                 at it) or that diverged (Model Exchange: locate the event indicators' zeros \
-                 and restart the solver at every event that reports \
-                 valuesOfContinuousStatesChanged; the model is stiff, see the README's Model \
-                 Exchange section)",
+                "{name} tendon force {:.6} N is negative at t = {t} s: a tendon cannot push",
                 self.value
             ),
             (Limit::Compression, false) => write!(
                 f,
-                "{name} tendon force back above −{} % of Fo ({:.6} N at t = {t} s)",
-                100.0 * COMPRESSION_LIMIT,
-                self.value
+                "{name} tendon force back above −{} of Fo ({:.6} N at t = {t} s)",
+                COMPRESSION_LIMIT, self.value
             ),
         }
     }
 }
 
-/// Which limits a trajectory is beyond, so that each crossing is reported once.
+/// Which limits a trajectory is beyond, so that each crossing is reported once, and whether
+/// the cause of a tendon that pushes has been explained (once a run is enough).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Monitor {
     beyond: u8,
 }
+
+/// The bit of [`Monitor::beyond`] past the limits' six: a pushing tendon's cause was given.
+const EXPLAINED: u8 = 1 << 6;
 
 impl Monitor {
     /// A monitor that has seen nothing yet: a first state beyond a limit is a crossing.
@@ -158,7 +156,15 @@ impl Monitor {
 
     /// The monitor of [`Monitor::bits`]; `None` for bits no limit has.
     pub fn from_bits(bits: u8) -> Option<Self> {
-        (bits < 64).then_some(Self { beyond: bits })
+        (bits < 2 * EXPLAINED).then_some(Self { beyond: bits })
+    }
+
+    /// True the first time it is asked in a run: whether the cause of a tendon that pushes
+    /// is still to be explained.
+    pub fn explain_compression(&mut self) -> bool {
+        let first = self.beyond & EXPLAINED == 0;
+        self.beyond |= EXPLAINED;
+        first
     }
 
     /// Looks at the state `s` at time `t` and returns the crossings since the last look.
@@ -247,7 +253,7 @@ mod tests {
         );
         let bits = monitor.bits();
         assert_eq!(Monitor::from_bits(bits), Some(monitor));
-        assert_eq!(Monitor::from_bits(64), None);
+        assert_eq!(Monitor::from_bits(128), None);
     }
 
     #[test]
@@ -255,25 +261,23 @@ mod tests {
         let p = Params::default();
         let mut monitor = Monitor::new();
         let mut s = PhysicalState::at_rest_slack(&p, 0.0);
-        // 0.1 % of the biceps's 1950 N is 1.95 N.
-        s.tendon_force[0] = -1.9;
+        // 1e-5 of the biceps's 1950 N is 0.0195 N.
+        s.tendon_force[0] = -0.019;
         assert!(monitor.observe(&p, 0.0, &s).is_empty());
         s.tendon_force[0] = -12.85;
         let crossings = monitor.observe(&p, 0.083, &s);
         assert_eq!(crossings.len(), 1, "{crossings:?}");
         assert_eq!(crossings[0].limit, Limit::Compression);
         let message = crossings[0].to_string();
-        assert!(
-            message.starts_with("biceps tendon force -12.850000 N is negative at t = 0.083 s"),
-            "{message}"
-        );
-        assert!(
-            message.contains("README's Model Exchange section"),
-            "{message}"
+        assert_eq!(
+            message,
+            "biceps tendon force -12.850000 N is negative at t = 0.083 s: a tendon cannot push"
         );
         s.tendon_force[0] = 0.0;
         let back = monitor.observe(&p, 0.1, &s);
         assert!(!back[0].entered && back[0].limit == Limit::Compression);
+        assert!(monitor.explain_compression() && !monitor.explain_compression());
+        assert_eq!(Monitor::from_bits(monitor.bits()), Some(monitor));
     }
 
     #[test]

@@ -25,7 +25,6 @@ mod tests {
 
     #[test]
     fn sums_print_without_float_noise() {
-        assert_eq!((0.1 + 0.2).to_string(), "0.30000000000000004");
         assert_eq!(Seconds(0.1 + 0.2).to_string(), "0.3");
         assert_eq!(Seconds(83.0 * 0.001).to_string(), "0.083");
         assert_eq!(Seconds(3.0).to_string(), "3");

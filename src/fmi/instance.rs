@@ -7,7 +7,6 @@
 use super::description::{Causality, Kind, LOG_CATEGORIES, Variability, Variable};
 use super::{Category, Log, Model};
 use crate::codec::{Reader, Writer};
-use crate::seconds::Seconds;
 use std::borrow::Cow;
 use std::cell::RefCell;
 use std::fmt;
@@ -1285,7 +1284,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// fmi3SetContinuousStates, fmi2SetContinuousStates: every value finite, else an error
-    /// naming the state; nothing is applied then.
+    /// naming the state, and in the model's domain, else a discard naming it (a smaller step
+    /// may still succeed); nothing is applied then.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         let f = self.names().set_continuous_states;
         if let Err(status) = self.check_exchange(f, allowed::CONTINUOUS) {
@@ -1295,24 +1295,19 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return status;
         }
         let names = self.continuous().state_names();
-        let time = self.time;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let advice = self.continuous().solver_advice();
             return self.error(format!(
-                "{f}: {} (continuous state {k}) = {} is not finite; the states stay at t = {} s: \
-                 {advice}",
-                names[k],
-                x[k],
-                Seconds(time)
+                "{f}: {} (continuous state {k}) = {} is not finite, so the importer's solver has \
+                 diverged; nothing is applied. {advice}",
+                names[k], x[k]
             ));
         }
         // Outside the domain a smaller step may still succeed: a discard, as FMI recommends.
         if let Some(reason) = self.continuous().domain_error(x) {
-            return self.discard(format!(
-                "{f}: {reason}; the states stay at t = {} s",
-                Seconds(time)
-            ));
+            return self.discard(format!("{f}: {reason}; nothing is applied"));
         }
+        let time = self.time;
         self.continuous().set_states(time, x);
         Status::Ok
     }

@@ -17,7 +17,7 @@ use crate::formulation::{
 use crate::integrator::OdeSystem;
 use crate::operating_point::operating_point;
 use crate::params::{HandInertia, ModelOptions, MuscleParams, Params, PassiveForceUnits};
-use crate::physiology::{Excursion, Monitor};
+use crate::physiology::{Excursion, Limit, Monitor};
 use crate::plant::{AnyPlant, Outputs, Tolerances};
 use crate::seconds::Seconds;
 use crate::sensors::SIGNAL_DESCRIPTIONS;
@@ -1093,16 +1093,32 @@ pub struct PlantModel {
 }
 
 /// Logs each crossing of a physiological limit: a warning when the trajectory passes it, an
-/// event when it comes back.
-fn log_excursions(crossings: &[Excursion], log: &dyn Log) {
+/// event when it comes back. The first tendon that pushes in a run also gets `cause`: what
+/// made such a state, and the way out.
+fn log_excursions(
+    crossings: &[Excursion],
+    limits: &mut Monitor,
+    cause: impl Fn() -> String,
+    log: &dyn Log,
+) {
     for crossing in crossings {
-        let category = if crossing.entered {
-            Category::Warning
+        if !crossing.entered {
+            log.log(Category::Events, &crossing.to_string());
+        } else if crossing.limit == Limit::Compression && limits.explain_compression() {
+            log.log(Category::Warning, &format!("{crossing}. {}", cause()));
         } else {
-            Category::Events
-        };
-        log.log(category, &crossing.to_string());
+            log.log(Category::Warning, &crossing.to_string());
+        }
     }
+}
+
+/// Why the FMU's own integrator can leave a tendon pushing: its tolerance.
+fn co_simulation_cause(rtol: f64) -> String {
+    format!(
+        "A slack tendon keeps its force, so the FMU's integrator located the tendon's slack \
+         event too loosely at rtol = {rtol}: lower rtol (at the default 1e-6 the Chapter V \
+         scenarios stay within 1e-5 N of zero)"
+    )
 }
 
 /// The enumeration parameters.
@@ -1280,9 +1296,10 @@ impl PlantModel {
             .expect("Model Exchange starts only with formulation = force_velocity")
     }
 
-    /// Model Exchange: whether the inputs differ from those of the last event (or of the
-    /// start), which they become. The right-hand side jumps with them.
-    fn inputs_jumped(&mut self) -> bool {
+    /// Model Exchange: records the inputs as those of the latest event (or of the start);
+    /// true when they differ from the ones recorded before, since the right-hand side jumps
+    /// with them.
+    fn record_inputs(&mut self) -> bool {
         let inputs = self.inputs();
         let plant = self.exchange_plant();
         let jumped = inputs != plant.inputs();
@@ -1402,7 +1419,13 @@ impl Model for PlantModel {
         );
         self.limits = Monitor::new();
         let crossings = self.limits.observe(&params, start_time, &state);
-        log_excursions(&crossings, log);
+        let rtol = self.tolerances().rtol;
+        log_excursions(
+            &crossings,
+            &mut self.limits,
+            || co_simulation_cause(rtol),
+            log,
+        );
         Ok(())
     }
 
@@ -1430,7 +1453,13 @@ impl Model for PlantModel {
                 self.limits = limits_before;
                 failure(&e)
             })?;
-        log_excursions(&crossings, log);
+        let rtol = self.tolerances().rtol;
+        log_excursions(
+            &crossings,
+            &mut self.limits,
+            || co_simulation_cause(rtol),
+            log,
+        );
         self.log_mode_changes(
             mode_before,
             format_args!("before t = {} s", Seconds(t_end)),
@@ -1513,7 +1542,7 @@ impl Continuous for PlantModel {
         let x = self.force_velocity_state();
         let mode = self.system().settled_mode(&x, before);
         self.exchange_plant().set_state(time, x, mode);
-        self.inputs_jumped();
+        self.record_inputs();
         self.log_mode_changes(
             before,
             format_args!("at the start, t = {} s", Seconds(time)),
@@ -1538,9 +1567,9 @@ impl Continuous for PlantModel {
             let floor = -tendon::EXP_SCALE * p.muscle(m).max_isometric_force;
             (x[k] <= floor).then(|| {
                 format!(
-                    "{} (continuous state {k}) = {} N is outside the model's domain: no tendon \
-                     length carries a force at or below −a·Fo = {floor:.4} N ((3.14), (5.13)). A \
-                     tendon cannot push and a slack one keeps its force: {}",
+                    "{} (continuous state {k}) = {:.6} N is outside the model's domain: no \
+                     tendon length carries a force at or below −a·Fo ({floor:.4} N; (3.14), \
+                     (5.13)), so the importer's solver has diverged. {}",
                     self.state_names()[k],
                     x[k],
                     self.solver_advice()
@@ -1550,7 +1579,7 @@ impl Continuous for PlantModel {
     }
 
     fn solver_advice(&self) -> &'static str {
-        "the importer's solver has diverged. The plant is stiff: its fibre-velocity modes \
+        "The plant is stiff: its fibre-velocity modes \
          reach about 750 /s at rest and 6 000 /s at full activation, so an explicit method needs \
          steps well below 1 ms; use a stiff solver (CVODE's BDF) or co-simulation, which \
          integrates with the FMU's own error control (see the README's Model Exchange section)"
@@ -1585,7 +1614,7 @@ impl Continuous for PlantModel {
             self.log_mode_changes(before, format_args!("at t = {} s", Seconds(time)), log);
         }
         // Both before `||`: the inputs of this event must be recorded either way.
-        let inputs_jumped = self.inputs_jumped();
+        let inputs_jumped = self.record_inputs();
         mode != before || inputs_jumped
     }
 
@@ -1594,7 +1623,16 @@ impl Continuous for PlantModel {
         let crossings = self
             .limits
             .observe(&params, time, &self.plant.physical_state());
-        log_excursions(&crossings, log);
+        let advice = self.solver_advice();
+        let cause = || {
+            format!(
+                "A slack tendon keeps its force, so the importer's solver stepped past the \
+                 tendon's slack event (with a fixed step that overshoots it, or without a \
+                 restart where the event reported valuesOfContinuousStatesChanged) or \
+                 diverged: locate the event indicators' zeros and restart there. {advice}"
+            )
+        };
+        log_excursions(&crossings, &mut self.limits, cause, log);
     }
 
     fn jacobian(&self, unknowns: &[u32], knowns: &[u32]) -> Result<Vec<f64>, String> {
@@ -1848,7 +1886,9 @@ mod tests {
         x[3] = -900.0;
         let message = model.domain_error(&x).unwrap();
         assert!(
-            message.starts_with("triceps.tendon_force (continuous state 3) = -900 N is outside"),
+            message.starts_with(
+                "triceps.tendon_force (continuous state 3) = -900.000000 N is outside"
+            ),
             "{message}"
         );
         assert!(

@@ -27,9 +27,11 @@ fmusim (FMI 3 and FMI 2, on the command line as a user runs it):
   that restarts CVODE at every event); it is held to 2e-4 rad, still fifty times below what an
   integration across an unannounced tendon switch costs (1e-2 rad, issue 14).
 
-FMU Compliance Checker (FMI 1 and 2 only: it rejects fmiVersion 3.0): both FMI 2 FMUs,
-co-simulation and (plant) Model Exchange, at the FMUs' DefaultExperiment step of 1 ms, report
-no error; the warnings are printed.
+FMU Compliance Checker (FMI 1 and 2 only: it rejects fmiVersion 3.0): both FMI 2 FMUs in
+co-simulation at the FMUs' DefaultExperiment step of 1 ms, and the plant in Model Exchange at
+0.1 ms (the checker's forward Euler at 1 ms overshoots the tendons' slack events, and the FMU
+warns of the tendons that then push), report no warning and no error, neither the checker's
+nor the FMU's.
 """
 
 from __future__ import annotations
@@ -270,15 +272,18 @@ def test_fmusim_model_exchange_with_cvode(fmusim, packages, co_simulation, versi
 #: Interfaces the checker runs on each FMI 2 package (the controller has no Model Exchange).
 CHECKS = [("plant", "cs"), ("plant", "me"), ("lqr", "cs")]
 SUMMARY = re.compile(r"Checker reported:\s+(\d+) Warning\(s\)\s+(\d+) Error\(s\)")
+FMU_SUMMARY = re.compile(r"FMU reported:\s+(\d+) warning\(s\) and error\(s\)")
+#: The checker's step per interface: its Model Exchange solver is forward Euler.
+CHECK_STEP = {"cs": INTERVAL, "me": 1e-4}
 
 
 @pytest.mark.parametrize(("name", "interface"), CHECKS)
 def test_compliance_checker_reports_no_error(checker, packages, name, interface, tmp_path):
-    """fmuCheck -k <cs|me> at 1 ms over 3 s (its default step, 3 s/500 = 6 ms, is beyond
-    forward Euler's stability limit for this stiff model in Model Exchange)."""
+    """fmuCheck -k <cs|me> over 3 s at CHECK_STEP (its default step, 3 s/500 = 6 ms, is
+    beyond forward Euler's stability limit for this stiff model in Model Exchange)."""
     log, out = tmp_path / "check.log", tmp_path / "check.csv"
     command = [
-        str(checker), "-l", "3", "-k", interface, "-s", "3", "-h", repr(INTERVAL),
+        str(checker), "-l", "3", "-k", interface, "-s", "3", "-h", repr(CHECK_STEP[interface]),
         "-t", str(tmp_path), "-o", str(out), "-e", str(log), str(packages[name, "2.0"]),
     ]
     done = subprocess.run(command, capture_output=True, text=True, timeout=600)
@@ -289,7 +294,9 @@ def test_compliance_checker_reports_no_error(checker, packages, name, interface,
     print(f"fmuCheck {name} {interface}: {summary.group(1)} warning(s), {summary.group(2)} error(s)")
     for line in warnings:
         print(f"  {line}")
-    assert int(summary.group(2)) == 0, text
+    assert int(summary.group(1)) == int(summary.group(2)) == 0, text
+    fmu_summary = FMU_SUMMARY.search(text)
+    assert fmu_summary and int(fmu_summary.group(1)) == 0, text
     assert "FATAL" not in text and "status:Error" not in text, text
     assert done.returncode == 0, text
     with out.open() as f:

@@ -62,13 +62,13 @@ def test_the_controller_design_carries_the_units_of_the_states(file):
     assert units["u_op[1]"] == units["u_op[2]"] == "1"
 
 
-def test_packages_carry_the_commit_date_as_generation_date(plant_fmu, plant_fmu2, lqr_fmu):
+def test_packages_carry_the_commit_date_as_generation_date(plant_fmu, plant_fmu2, lqr_fmu, lqr_fmu2):
     committed = subprocess.run(
         ["git", "log", "-1", "--format=%ct"], capture_output=True, text=True, check=True,
         cwd=DESCRIPTIONS.parent,
     ).stdout.strip()
     expected = datetime.fromtimestamp(int(committed), timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    for fmu in [plant_fmu, plant_fmu2, lqr_fmu]:
+    for fmu in [plant_fmu, plant_fmu2, lqr_fmu, lqr_fmu2]:
         with zipfile.ZipFile(fmu) as archive:
             root = ET.fromstring(archive.read("modelDescription.xml"))
         assert root.get("generationDateAndTime") == expected, fmu

@@ -26,9 +26,10 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 
+import fmi2_raw
 import reference_model as rm
 from test_plant_fmu import scenario_signals, scenario_start_values
 
@@ -54,6 +55,14 @@ def fmu(request, plant_fmu, plant_fmu2):
     return {"fmi3": plant_fmu, "fmi2": plant_fmu2}[request.param]
 
 
+def _on_grid(result, name: str = "elbow.angle"):
+    """The 1 ms grid's times and `name` there (fmpy also records the instants of events)."""
+    ms = np.round(result["time"] * 1000)
+    grid = np.abs(result["time"] * 1000 - ms) < 1e-6
+    _, first = np.unique(ms[grid], return_index=True)
+    return ms[grid][first] / 1000, result[name][grid][first]
+
+
 def _simulate(fmu, scenario: str, fmi_type: str, **options):
     start = scenario_start_values(scenario)
     if fmi_type == "CoSimulation":
@@ -74,15 +83,8 @@ def _simulate(fmu, scenario: str, fmi_type: str, **options):
 def test_model_exchange_matches_the_reference_and_co_simulation(fmu, reference, scenario):
     me = _simulate(fmu, scenario, "ModelExchange", solver="CVode", relative_tolerance=1e-10)
     cs = _simulate(fmu, scenario, "CoSimulation")
-    # The rows on the 1 ms grid (fmpy also records the instants of events).
-    def on_grid(result):
-        ms = np.round(result["time"] * 1000)
-        grid = np.abs(result["time"] * 1000 - ms) < 1e-6
-        _, first = np.unique(ms[grid], return_index=True)
-        return ms[grid][first] / 1000, result["elbow.angle"][grid][first]
-
-    times, me_theta = on_grid(me)
-    cs_times, cs_theta = on_grid(cs)
+    times, me_theta = _on_grid(me)
+    cs_times, cs_theta = _on_grid(cs)
     np.testing.assert_array_equal(times, cs_times)
     ref_theta = reference(scenario).states(times)[:, 0]
     assert len(me_theta) == len(cs_theta) == 3001
@@ -163,10 +165,7 @@ def test_an_importer_that_restarts_only_when_told_integrates_right(
     # 1e-8 measured with an fmusim that restarts at every event (issue 14). Integrating over
     # a switch without a restart leaves a tendon pushing with −12.85 N and θ off by 1e-2.
     assert min(me["biceps.tendon_force"].min(), me["triceps.tendon_force"].min()) > -1e-6
-    ms = np.round(me["time"] * 1000)
-    on_grid = np.abs(me["time"] * 1000 - ms) < 1e-6
-    _, first = np.unique(ms[on_grid], return_index=True)
-    me_theta = me["elbow.angle"][on_grid][first]
+    _, me_theta = _on_grid(me)
     assert np.abs(me_theta - cs["elbow.angle"]).max() < 1e-5
 
 
@@ -177,7 +176,7 @@ def test_a_state_outside_the_domain_is_discarded_with_a_message(fmu):
     messages = []
 
     def log(environment, *args):
-        messages.append(args[-1].decode())
+        messages.append(fmi2_raw.printf(args[-1].decode()))
 
     kind = FMU3Model if md.fmiVersion == "3.0" else FMU2Model
     instance = kind(guid=md.guid, unzipDirectory=extract(str(fmu)),
@@ -188,7 +187,9 @@ def test_a_state_outside_the_domain_is_discarded_with_a_message(fmu):
         instance.exitInitializationMode()
         instance.updateDiscreteStates()
     else:
-        instance.instantiate()
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        instance.instantiate(callbacks=callbacks)
         instance.setupExperiment(startTime=0.0)
         instance.enterInitializationMode()
         instance.exitInitializationMode()
@@ -205,11 +206,10 @@ def test_a_state_outside_the_domain_is_discarded_with_a_message(fmu):
     assert raised.value.status == 2, "fmi3Discard / fmi2Discard"
     instance.getContinuousStates(x, 8)
     assert list(x) == before, "nothing was applied"
-    if md.fmiVersion == "3.0":
-        text = " ".join(messages)
-        assert ("triceps.tendon_force (continuous state 3) = -1000 N is outside the model's "
-                "domain") in text, messages
-        assert "README's Model Exchange section" in text, messages
+    text = " ".join(messages)
+    assert ("SetContinuousStates: triceps.tendon_force (continuous state 3) = -1000.000000 N is "
+            "outside the model's domain") in text, messages
+    assert "README's Model Exchange section" in text, messages
     instance.terminate()
     instance.freeInstance()
 

@@ -12,7 +12,7 @@ differences, Riccati equation by scipy) applied to the plant reference's sensor 
 The experiment is the FMUs' defaults (what an importer simulates): the plant starts held at
 its operating point θ = 0 (initialization = equilibrium); the input is the Chapter V active
 pulse, full biceps excitation for 0.1 s, then the excitation that holds the operating point,
-so that the arm swings, the tendons turn slack and taut eight times, and it settles back. The
+so that the arm swings, the tendons turn slack or taut seven times, and it settles back. The
 controller (full-state LQR, its default) sees that swing's sensor signals.
 """
 

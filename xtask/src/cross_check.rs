@@ -200,7 +200,7 @@ fn readme_text(fmu: &fmu::Fmu, interface: &str) -> String {
         "All parameters at their start values: the arm starts held at its operating point \
          θ = 0 (`initialization = equilibrium`). `forearm_plant_in.csv` gives full biceps \
          excitation for 0.1 s, then the excitation that holds the operating point: the arm \
-         swings, the tendons turn slack and taut eight times, and it settles back.\n\n\
+         swings, the tendons turn slack or taut seven times, and it settles back.\n\n\
          The reference is not the FMU's output: it is the project's independent Python model \
          (`tests/python/reference_model.py`, written from the specification, scipy DOP853 at \
          rtol 1e-10, each tendon slack/taut switch located as an event)."
@@ -215,7 +215,8 @@ fn readme_text(fmu: &fmu::Fmu, interface: &str) -> String {
     let interface = match interface {
         "me" => {
             "Model Exchange. The model is stiff: use a stiff solver (CVode BDF) at a relative \
-             tolerance of 1e-8 or tighter (see the project README's Model Exchange section)."
+             tolerance of 1e-6 or tighter, 1e-8 in the options here (see the project README's \
+             Model Exchange section)."
         }
         _ if description.model_exchange.is_some() => "Co-Simulation, communication step 1 ms.",
         _ => {
