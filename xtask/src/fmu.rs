@@ -51,14 +51,6 @@ impl Standard {
         }
     }
 
-    /// The platform directory of the binary under `binaries/`.
-    fn platform(self) -> &'static str {
-        match self {
-            Self::Fmi3 => "x86_64-linux",
-            Self::Fmi2 => "linux64",
-        }
-    }
-
     fn name(self) -> &'static str {
         match self {
             Self::Fmi3 => "FMI 3.0",
@@ -110,8 +102,31 @@ fn checked_model_description(fmu: &Fmu, standard: Standard) -> Result<String, St
     Ok(checked)
 }
 
+/// One platform's build of an FMU library: its directory under `binaries/` in each standard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Platform {
+    pub fmi3: &'static str,
+    pub fmi2: &'static str,
+}
+
+impl Platform {
+    pub fn directory(self, standard: Standard) -> &'static str {
+        match standard {
+            Standard::Fmi3 => self.fmi3,
+            Standard::Fmi2 => self.fmi2,
+        }
+    }
+}
+
+/// The platform `cargo xtask fmu` builds for.
+pub const NATIVE: Platform = Platform {
+    fmi3: "x86_64-linux",
+    fmi2: "linux64",
+};
+
 /// Builds the FMU libraries and packages every FMU into target/fmu/, for FMI 3
-/// (`forearm_plant.fmu`, …) and FMI 2 (`forearm_plant_fmi2.fmu`, …) with the same binary.
+/// (`forearm_plant.fmu`, …) and FMI 2 (`forearm_plant_fmi2.fmu`, …) with the same binary,
+/// stripped (its debug info beside it as target/fmu/forearm_plant.so.debug, …).
 /// Returns the FMI 3 packages' paths, plant first, which the demo and the figures run.
 pub fn package_all() -> Result<Vec<PathBuf>, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -132,33 +147,81 @@ pub fn package_all() -> Result<Vec<PathBuf>, String> {
     fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let mut fmi3 = vec![];
     for fmu in fmus() {
-        fmi3.push(package(&fmu, Standard::Fmi3, &out_dir)?);
-        package(&fmu, Standard::Fmi2, &out_dir)?;
+        let identifier = fmu.description.model_identifier;
+        let built = root().join(format!("target/release/lib{identifier}.so"));
+        let library = out_dir.join(format!("{identifier}.so"));
+        let debug_info = out_dir.join(format!("{identifier}.so.debug"));
+        objcopy(&[&built, &debug_info], &["--only-keep-debug"])?;
+        let link = format!("--add-gnu-debuglink={}", debug_info.display());
+        objcopy(&[&built, &library], &["--strip-all", &link])?;
+        let libraries = [(NATIVE, library)];
+        fmi3.push(package(&fmu, Standard::Fmi3, &libraries, &out_dir)?);
+        package(&fmu, Standard::Fmi2, &libraries, &out_dir)?;
     }
     Ok(fmi3)
 }
 
-fn package(fmu: &Fmu, standard: Standard, out_dir: &Path) -> Result<PathBuf, String> {
+/// Runs the Rust toolchain's llvm-objcopy (`rust-objcopy`, shipped with rustc for every
+/// host, which reads and writes ELF, PE and Mach-O alike) with `options` on `files`.
+pub fn objcopy(files: &[&Path], options: &[&str]) -> Result<(), String> {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let print = |what: &str| {
+        let out = Command::new(&rustc)
+            .args(["--print", what])
+            .output()
+            .map_err(|e| format!("{rustc} --print {what}: {e}"))?;
+        Ok::<_, String>(String::from_utf8_lossy(&out.stdout).trim().to_owned())
+    };
+    let tool = PathBuf::from(print("sysroot")?)
+        .join("lib/rustlib")
+        .join(print("host-tuple")?)
+        .join("bin/rust-objcopy");
+    let status = Command::new(&tool)
+        .args(options)
+        .args(files)
+        .status()
+        .map_err(|e| format!("{}: {e}", tool.display()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{} {options:?} {files:?} failed ({status})", tool.display()))
+    }
+}
+
+/// Packages `fmu` for `standard` into `out_dir` with one library per platform, each
+/// `(platform, file)` stored as `binaries/<platform's directory>/<identifier>.<extension>`.
+pub fn package(
+    fmu: &Fmu,
+    standard: Standard,
+    libraries: &[(Platform, PathBuf)],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     let identifier = fmu.description.model_identifier;
     let xml = checked_model_description(fmu, standard)?;
-    let library = root().join(format!("target/release/lib{identifier}.so"));
-    let binary = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let path = out_dir.join(format!("{identifier}{}.fmu", standard.suffix()));
     let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let page = documentation(fmu, standard);
-    let entries: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (
-            format!("binaries/{}/{identifier}.so", standard.platform()),
-            &binary,
-        ),
-        ("documentation/index.html".into(), page.as_bytes()),
+    let mut entries: Vec<(String, Vec<u8>)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes()),
+        ("documentation/index.html".into(), page.into_bytes()),
     ];
+    for (platform, library) in libraries {
+        let extension = library
+            .extension()
+            .and_then(|e| e.to_str())
+            .ok_or_else(|| format!("{}: no file extension", library.display()))?;
+        let binary = fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
+        let name = format!(
+            "binaries/{}/{identifier}.{extension}",
+            platform.directory(standard)
+        );
+        entries.push((name, binary));
+    }
     for (name, data) in entries {
         zip.start_file(name.as_str(), options)
-            .and_then(|()| zip.write_all(data).map_err(Into::into))
+            .and_then(|()| zip.write_all(&data).map_err(Into::into))
             .map_err(|e| format!("{}: {name}: {e}", path.display()))?;
     }
     zip.finish()

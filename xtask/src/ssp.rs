@@ -35,7 +35,12 @@ const EXPLICIT: i64 = 3;
 /// Packages the FMUs and writes both SSP packages; returns their paths (FMI 2, FMI 3).
 pub fn write_all() -> Result<[PathBuf; 2], String> {
     fmu::package_all()?;
-    let dir = root().join("target/fmu");
+    write_packages(&root().join("target/fmu"))
+}
+
+/// Writes both SSP packages into `dir` around the FMUs packaged there; returns their paths
+/// (FMI 2, FMI 3).
+pub fn write_packages(dir: &Path) -> Result<[PathBuf; 2], String> {
     let ssd = system_structure()?;
     let mut paths = vec![];
     for (suffix, out) in [("_fmi2", "forearm_loop.ssp"), ("", "forearm_loop_fmi3.ssp")] {
