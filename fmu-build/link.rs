@@ -18,7 +18,10 @@ fn main() {
         .to_path_buf();
     let target = |key: &str| env::var(key).unwrap_or_default();
     let arg = |value: String| println!("cargo:rustc-cdylib-link-arg={value}");
-    match (target("CARGO_CFG_TARGET_OS").as_str(), target("CARGO_CFG_TARGET_ENV").as_str()) {
+    match (
+        target("CARGO_CFG_TARGET_OS").as_str(),
+        target("CARGO_CFG_TARGET_ENV").as_str(),
+    ) {
         ("linux", _) => {
             let script = folder.join("hide.map");
             println!("cargo:rerun-if-changed={}", script.display());

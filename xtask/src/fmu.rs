@@ -184,7 +184,10 @@ pub fn objcopy(files: &[&Path], options: &[&str]) -> Result<(), String> {
     if status.success() {
         Ok(())
     } else {
-        Err(format!("{} {options:?} {files:?} failed ({status})", tool.display()))
+        Err(format!(
+            "{} {options:?} {files:?} failed ({status})",
+            tool.display()
+        ))
     }
 }
 

@@ -2,6 +2,7 @@
 
 mod bench;
 mod control;
+mod dist;
 mod figures;
 mod fmu;
 mod master;
@@ -104,6 +105,10 @@ enum Task {
     /// Build the FMUs in release mode and package them under target/fmu/, for FMI 3 and
     /// FMI 2.
     Fmu,
+    /// Build the FMU libraries for five platforms (x86_64 and aarch64 Linux for glibc 2.17,
+    /// x86_64 Windows, x86_64 and aarch64 macOS) with zig, installing the tools when missing,
+    /// and package the distributable FMUs and SSP files into target/fmu-dist/.
+    Dist,
     /// Write modelDescription/*.xml (FMI 3 and FMI 2) from the FMUs' variable tables.
     ModelDescriptions,
     /// Run every test suite: formatting, lints, Rust tests, Python tests.
@@ -163,6 +168,7 @@ fn main() -> ExitCode {
         Task::Ssp => ssp::write_all().map(|_| ()),
         Task::Linearization { out } => control::linearization(&out),
         Task::Fmu => fmu::package_all().map(|_| ()),
+        Task::Dist => dist::run(),
         Task::ModelDescriptions => fmu::write_model_descriptions(),
         Task::Test => suite::run(),
         Task::Sweep(args) => sweep::run(&args),
