@@ -2,6 +2,7 @@
 
 mod bench;
 mod control;
+mod cross;
 mod dist;
 mod figures;
 mod fmu;
@@ -91,6 +92,10 @@ enum Task {
         /// Communication step in s.
         #[arg(long, default_value_t = 1e-3)]
         step: f64,
+        /// A folder with forearm_plant.fmu and forearm_lqr.fmu to run as they are (e.g.
+        /// target/fmu-dist); without it the native FMUs are packaged first.
+        #[arg(long)]
+        fmus: Option<PathBuf>,
         #[arg(long, default_value = "out/loop_rust.csv")]
         out: PathBuf,
     },
@@ -109,9 +114,13 @@ enum Task {
     /// x86_64 Windows, x86_64 and aarch64 macOS) with zig, installing the tools when missing,
     /// and package the distributable FMUs and SSP files into target/fmu-dist/.
     Dist,
+    /// Run the closed loop of target/fmu-dist's FMUs on x86_64 Windows (wine) and aarch64 Linux
+    /// (qemu-user), each mastered by this tool built for the platform, against the native loop.
+    Cross,
     /// Write modelDescription/*.xml (FMI 3 and FMI 2) from the FMUs' variable tables.
     ModelDescriptions,
-    /// Run every test suite: formatting, lints, Rust tests, Python tests.
+    /// Run every test suite: formatting, lints, Rust tests, Python tests, fuzzing, then the
+    /// distributable FMUs (`dist`, their file check, `cross`).
     Test,
     /// A parameter study of the FMUs on Dask, described by a study file (docs/sweeps.md).
     Sweep(sweep::Sweep),
@@ -163,12 +172,14 @@ fn main() -> ExitCode {
             strategy,
             duration,
             step,
+            fmus,
             out,
-        } => master::run(&strategy, duration, step, &out),
+        } => master::run(&strategy, duration, step, fmus.as_deref(), &out),
         Task::Ssp => ssp::write_all().map(|_| ()),
         Task::Linearization { out } => control::linearization(&out),
         Task::Fmu => fmu::package_all().map(|_| ()),
         Task::Dist => dist::run(),
+        Task::Cross => cross::run(),
         Task::ModelDescriptions => fmu::write_model_descriptions(),
         Task::Test => suite::run(),
         Task::Sweep(args) => sweep::run(&args),

@@ -90,9 +90,23 @@ impl Imports {
         let [plant_path, lqr_path] = &paths[..] else {
             return Err(format!("expected two FMUs, packaged {paths:?}"));
         };
+        Self::from_paths(plant_path, lqr_path)
+    }
+
+    /// Imports forearm_plant.fmu and forearm_lqr.fmu from `dir` as they are (the
+    /// distributable ones of target/fmu-dist/, for example, each loading the library of the
+    /// platform this master was built for).
+    pub fn from_dir(dir: &Path) -> Result<Self, String> {
+        Self::from_paths(&dir.join("forearm_plant.fmu"), &dir.join("forearm_lqr.fmu"))
+    }
+
+    fn from_paths(plant: &Path, lqr: &Path) -> Result<Self, String> {
+        let import = |path: &Path| {
+            fmi::import::from_path(path).map_err(|e| format!("{}: {e}", path.display()))
+        };
         Ok(Self {
-            plant: fmi::import::from_path(plant_path).map_err(fmi_error("forearm_plant.fmu"))?,
-            lqr: fmi::import::from_path(lqr_path).map_err(fmi_error("forearm_lqr.fmu"))?,
+            plant: import(plant)?,
+            lqr: import(lqr)?,
         })
     }
 
@@ -186,10 +200,20 @@ pub fn closed_loop(
     Ok(())
 }
 
-/// Runs the loop for `duration` s at `step` s under `strategy` and writes the CSV to `out`.
-pub fn run(strategy: &str, duration: f64, step: f64, out: &Path) -> Result<(), String> {
+/// Runs the loop for `duration` s at `step` s under `strategy` and writes the CSV to `out`:
+/// of the FMUs in `fmus`, or of the freshly packaged native ones when None.
+pub fn run(
+    strategy: &str,
+    duration: f64,
+    step: f64,
+    fmus: Option<&Path>,
+    out: &Path,
+) -> Result<(), String> {
     let strategy = strategy_value(strategy)?;
-    let imports = Imports::packaged()?;
+    let imports = match fmus {
+        Some(dir) => Imports::from_dir(dir)?,
+        None => Imports::packaged()?,
+    };
     let mut csv = String::from("time");
     for (name, _) in RECORDED {
         csv.push(',');

@@ -79,6 +79,22 @@ pub fn run() -> Result<(), String> {
     let python = python_env()?;
     step(&python, &["-m", "pytest", "tests/python", "-q"])?;
     fuzz(&cargo)?;
+    // The distributable FMUs: every platform built and checked as files, then the closed
+    // loop run where this machine can (Windows under wine, aarch64 Linux under qemu-user).
+    crate::dist::run()?;
+    step(
+        &cargo,
+        &[
+            "test",
+            "--release",
+            "-p",
+            "xtask",
+            "--",
+            "--ignored",
+            "every_platform_library",
+        ],
+    )?;
+    crate::cross::run()?;
     println!("all test suites passed");
     Ok(())
 }
