@@ -436,10 +436,14 @@ mod tests {
                 let file = fs::File::open(&path)
                     .unwrap_or_else(|e| panic!("{}: {e} (run cargo xtask dist)", path.display()));
                 let mut zip = zip::ZipArchive::new(file).expect("the FMU is a zip archive");
-                let binaries: Vec<String> = zip
+                let names: Vec<String> = zip
                     .file_names()
+                    .map(|name| name.map(|n| n.into_owned()))
+                    .collect::<Result<_, _>>()
+                    .expect("the entry names read");
+                let binaries: Vec<_> = names
+                    .iter()
                     .filter(|n| n.starts_with("binaries/"))
-                    .map(str::to_owned)
                     .collect();
                 assert_eq!(
                     binaries.len(),
