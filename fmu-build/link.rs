@@ -6,7 +6,8 @@
 //! - Linux: a version script marks `callback_log` local (hide.map).
 //! - Windows (GNU): fmi.def lists the exports. cargo-zigbuild drops rustc's own list, which
 //!   then leaves about 2 000 exports; a def file of another name, by absolute path, is kept.
-//! - macOS: the install name `@rpath/<identifier>.dylib`, the file name inside the FMU.
+//! - macOS: the install name `@rpath/<identifier>.dylib`, the file name inside the FMU; the
+//!   exports are the business of the linker (fmu-build/macos-ld.sh).
 
 use std::env;
 use std::path::PathBuf;
@@ -36,7 +37,9 @@ fn main() {
             // forearm-plant-fmu builds forearm_plant.dylib, packaged as forearm_plant.dylib.
             let package = env::var("CARGO_PKG_NAME").expect("set by cargo");
             let identifier = package.trim_end_matches("-fmu").replace('-', "_");
-            arg(format!("-Wl,-install_name,@rpath/{identifier}.dylib"));
+            // Arguments of the Mach-O linker itself: cargo xtask dist links with rust-lld.
+            arg("-install_name".into());
+            arg(format!("@rpath/{identifier}.dylib"));
         }
         _ => {}
     }

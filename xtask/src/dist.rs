@@ -4,7 +4,8 @@
 //! native-only.
 //!
 //! The tools install on first use: zig from PyPI (`ziglang`) into a virtual environment
-//! outside the repository, cargo-zigbuild from crates.io, the Rust targets with rustup.
+//! outside the repository, cargo-zigbuild from crates.io, the Rust targets with rustup. The
+//! macOS libraries are linked by rust-lld, which rustc ships (see [`Tools::build`]).
 
 use crate::fmu::{self, Platform, Standard};
 use crate::{root, ssp, suite};
@@ -326,14 +327,75 @@ impl Tools {
             .env("CARGO_ZIGBUILD_ZIG_PATH", &self.zig);
         if let Some(version) = target.macos {
             command.env("MACOSX_DEPLOYMENT_TARGET", version);
+            self.link_with_lld(target, &mut command)?;
         }
         suite::run_command(&mut command, false)
+    }
+
+    /// Links the macOS libraries with LLVM's Mach-O linker (rust-lld, shipped with rustc)
+    /// through fmu-build/macos-ld.sh instead of zig's, which ignores export lists. The linker
+    /// reads zig's stub of libSystem, with the arm64e targets that rust-lld does not know
+    /// (arm64e.x1) dropped and arm64e read as arm64, which the system library also serves.
+    fn link_with_lld(&self, target: &Target, command: &mut Command) -> Result<(), String> {
+        let stub = self
+            .zig
+            .parent()
+            .expect("zig lives in a folder")
+            .join("lib/libc/darwin/libSystem.tbd");
+        let text = fs::read_to_string(&stub).map_err(|e| format!("{}: {e}", stub.display()))?;
+        let libs = root().join("target/macos-libs");
+        fs::create_dir_all(&libs).map_err(|e| format!("{}: {e}", libs.display()))?;
+        let text = arm64_stub(&text);
+        for name in ["libSystem.tbd", "libc.tbd", "libm.tbd"] {
+            let path = libs.join(name);
+            fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+        let variable = target.triple.to_uppercase().replace('-', "_");
+        command
+            .env(
+                format!("CARGO_TARGET_{variable}_LINKER"),
+                root().join("fmu-build/macos-ld.sh"),
+            )
+            .env(
+                format!("CARGO_TARGET_{variable}_RUSTFLAGS"),
+                "-C linker-flavor=ld64.lld",
+            )
+            .env("FOREARM_RUST_LLD", fmu::rust_tool("rust-lld")?)
+            .env("FOREARM_MACOS_LIBS", libs);
+        Ok(())
     }
 
     /// `zig <args>` (zig cc, for example).
     pub fn zig(&self) -> Command {
         Command::new(&self.zig)
     }
+}
+
+/// A text-based stub of a macOS library (TAPI .tbd) that rust-lld reads for arm64 too: in
+/// every `targets: [ … ]` list, arm64e.x1 targets dropped and arm64e ones named arm64.
+fn arm64_stub(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(key) = rest.find("targets:") {
+        let (Some(open), Some(close)) = (rest[key..].find('['), rest[key..].find(']')) else {
+            break;
+        };
+        let (open, close) = (key + open, key + close);
+        out.push_str(&rest[..=open]);
+        let targets: Vec<String> = rest[open + 1..close]
+            .split(',')
+            .map(str::trim)
+            .filter(|t| !t.is_empty() && !t.starts_with("arm64e.x1-"))
+            .map(|t| match t.strip_prefix("arm64e-") {
+                Some(os) => format!("arm64-{os}"),
+                None => t.to_owned(),
+            })
+            .collect();
+        out.push_str(&format!(" {} ", targets.join(", ")));
+        rest = &rest[close..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The cargo-zigbuild release installed when missing.
@@ -402,26 +464,9 @@ mod tests {
         names
     }
 
-    /// What zig's Mach-O linker exports beyond the FMI functions. It ignores the export list
-    /// (`-exported_symbols_list`, as of zig 0.17.1), so every global symbol stays exported:
-    /// with fat LTO only those rustc keeps global for itself are left (its `callback_log`,
-    /// the unwinder's personality routine, one static of std's panic code) and the Mach-O
-    /// header symbols every linker defines.
-    fn zig_macho_extra(name: &str) -> bool {
-        [
-            "callback_log",
-            "rust_eh_personality",
-            "_mh_dylib_header",
-            "__dso_handle",
-        ]
-        .contains(&name)
-            || (name.starts_with("_R") && name.ends_with("3std9panicking11EMPTY_PANIC"))
-    }
-
     /// The libraries of every platform in every distributable FMU: the right object format
     /// and architecture, stripped to at most 1 MB, exporting exactly the standard's
-    /// functions (on macOS with the extras of [`zig_macho_extra`]), and on Linux no glibc
-    /// symbol newer than 2.17. Ignored by the plain test
+    /// functions, and on Linux no glibc symbol newer than 2.17. Ignored by the plain test
     /// run: `cargo xtask test` builds target/fmu-dist/ first and then runs it; without
     /// target/fmu-dist/ it fails.
     #[test]
@@ -468,18 +513,7 @@ mod tests {
                     assert_eq!(library.architecture, target.architecture, "{what}");
                     assert!(library.stripped, "{what}: not stripped");
                     assert!(data.len() <= 1_000_000, "{what}: {} bytes", data.len());
-                    let exports: Vec<&String> = library
-                        .exports
-                        .iter()
-                        .filter(|name| {
-                            target.format != BinaryFormat::MachO || !zig_macho_extra(name)
-                        })
-                        .collect();
-                    assert_eq!(
-                        exports,
-                        expected.iter().collect::<Vec<_>>(),
-                        "{what}: exports"
-                    );
+                    assert_eq!(library.exports, expected, "{what}: exports");
                     if target.format == BinaryFormat::Elf {
                         let glibc = library.newest_glibc.expect("needs glibc");
                         assert!(

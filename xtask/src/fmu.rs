@@ -161,9 +161,9 @@ pub fn package_all() -> Result<Vec<PathBuf>, String> {
     Ok(fmi3)
 }
 
-/// Runs the Rust toolchain's llvm-objcopy (`rust-objcopy`, shipped with rustc for every
-/// host, which reads and writes ELF, PE and Mach-O alike) with `options` on `files`.
-pub fn objcopy(files: &[&Path], options: &[&str]) -> Result<(), String> {
+/// The path of `name`, one of the LLVM tools rustc ships for its host (rust-objcopy,
+/// rust-lld).
+pub fn rust_tool(name: &str) -> Result<PathBuf, String> {
     let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
     let print = |what: &str| {
         let out = Command::new(&rustc)
@@ -172,10 +172,17 @@ pub fn objcopy(files: &[&Path], options: &[&str]) -> Result<(), String> {
             .map_err(|e| format!("{rustc} --print {what}: {e}"))?;
         Ok::<_, String>(String::from_utf8_lossy(&out.stdout).trim().to_owned())
     };
-    let tool = PathBuf::from(print("sysroot")?)
+    Ok(PathBuf::from(print("sysroot")?)
         .join("lib/rustlib")
         .join(print("host-tuple")?)
-        .join("bin/rust-objcopy");
+        .join("bin")
+        .join(name))
+}
+
+/// Runs the Rust toolchain's llvm-objcopy (`rust-objcopy`, shipped with rustc for every
+/// host, which reads and writes ELF, PE and Mach-O alike) with `options` on `files`.
+pub fn objcopy(files: &[&Path], options: &[&str]) -> Result<(), String> {
+    let tool = rust_tool("rust-objcopy")?;
     let status = Command::new(&tool)
         .args(options)
         .args(files)
