@@ -3,8 +3,9 @@
 //! target/fmu-dist/ for FMI 3 and FMI 2 with the SSP files around them. `cargo xtask fmu` stays
 //! native-only.
 //!
-//! The tools install on first use: zig from PyPI (`ziglang`) into a virtual environment
-//! outside the repository, cargo-zigbuild from crates.io, the Rust targets with rustup. The
+//! The tools install on first use: zig and cargo-zigbuild from PyPI (`ziglang`,
+//! `cargo-zigbuild`) into a virtual environment outside the repository, the Rust targets with
+//! rustup. The
 //! macOS libraries are linked by rust-lld, which rustc ships (see [`Tools::build`]).
 
 use crate::fmu::{self, Platform, Standard};
@@ -256,31 +257,16 @@ fn newest_glibc(elf: &object::read::elf::ElfFile64) -> Result<Option<(u32, u32)>
     Ok(newest)
 }
 
-/// zig and cargo-zigbuild, installed when missing.
+/// zig and cargo-zigbuild (both from PyPI, in one virtual environment), installed when
+/// missing.
 pub struct Tools {
     zig: PathBuf,
+    cargo_zigbuild: PathBuf,
 }
 
 impl Tools {
-    /// Brings up zig's virtual environment, cargo-zigbuild and the Rust targets.
+    /// Brings up the tools' virtual environment and the Rust targets.
     pub fn install() -> Result<Self, String> {
-        let cargo = cargo();
-        let installed = Command::new("cargo-zigbuild")
-            .arg("--version")
-            .output()
-            .is_ok_and(|out| out.status.success());
-        if !installed {
-            suite::run_command(
-                Command::new(&cargo).args([
-                    "install",
-                    "cargo-zigbuild",
-                    "--locked",
-                    "--version",
-                    CARGO_ZIGBUILD,
-                ]),
-                false,
-            )?;
-        }
         let listed = Command::new("rustup")
             .args(["target", "list", "--installed"])
             .output()
@@ -314,12 +300,16 @@ impl Tools {
         if !out.status.success() || !zig.is_file() {
             return Err(format!("no zig in {}'s ziglang package", venv.display()));
         }
-        Ok(Self { zig })
+        let cargo_zigbuild = venv.join("bin/cargo-zigbuild");
+        Ok(Self {
+            zig,
+            cargo_zigbuild,
+        })
     }
 
     /// `cargo zigbuild --profile <profile> --target <target> <args>`.
     pub fn build(&self, target: &Target, args: &[&str], profile: &str) -> Result<(), String> {
-        let mut command = Command::new(cargo());
+        let mut command = Command::new(&self.cargo_zigbuild);
         command
             .args(["zigbuild", "--quiet", "--profile", profile, "--target"])
             .arg(target.zig_target)
@@ -398,13 +388,6 @@ fn arm64_stub(text: &str) -> String {
     out
 }
 
-/// The cargo-zigbuild release installed when missing.
-const CARGO_ZIGBUILD: &str = "0.25.0";
-
-fn cargo() -> String {
-    env::var("CARGO").unwrap_or_else(|_| "cargo".into())
-}
-
 /// The folder of the build tools: `$XDG_CACHE_HOME/forearm-fmu` or `~/.cache/forearm-fmu`.
 /// Never inside the repository: zig reports its lib folder relative to the current
 /// directory, which cargo-zigbuild hands to bindgen, and fmi-sys's bindgen then finds no
@@ -432,7 +415,7 @@ mod tests {
     /// Every function the FMI 3.0 and 2.0 headers declare (`FMIx_Export <type> <name>;`),
     /// from the copies fmi-sys builds against.
     fn standard_functions() -> Vec<String> {
-        let metadata = Command::new(cargo())
+        let metadata = Command::new(env!("CARGO"))
             .args(["metadata", "--format-version", "1", "--offline"])
             .current_dir(root())
             .output()
