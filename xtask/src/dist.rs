@@ -135,8 +135,8 @@ pub fn run() -> Result<(), String> {
             fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
             let stripped = folder.join(packaged);
             // Mach-O keeps its external symbols (dyld's export trie refers to them): only the
-            // local ones go (llvm-strip -x, which issue 14's trial found to leave the arm64
-            // ad-hoc signature valid; nothing here can verify it).
+            // local ones go (llvm-strip -x). llvm-objcopy rewrites the arm64 ad-hoc signature;
+            // the dist test checks its page hashes.
             let strip = if target.format == BinaryFormat::MachO {
                 "--discard-all"
             } else {
@@ -410,6 +410,7 @@ pub fn tools_dir() -> Result<PathBuf, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use sha2::{Digest, Sha256};
     use std::io::Read as _;
 
     /// Every function the FMI 3.0 and 2.0 headers declare (`FMIx_Export <type> <name>;`),
@@ -447,9 +448,57 @@ mod tests {
         names
     }
 
+    /// Whether the code directory of an arm64 Mach-O library's ad-hoc signature (the one
+    /// the linker writes, SHA-256 per 4 KiB page) matches the file's pages.
+    fn adhoc_signature_matches(data: &[u8]) -> bool {
+        let u32_at = |bytes: &[u8], at: usize, big: bool| {
+            let word: [u8; 4] = bytes[at..at + 4].try_into().expect("four bytes");
+            if big {
+                u32::from_be_bytes(word)
+            } else {
+                u32::from_le_bytes(word)
+            }
+        };
+        const LC_CODE_SIGNATURE: u32 = 0x1d;
+        const CODE_DIRECTORY: u32 = 0xfade_0c02;
+        let commands = u32_at(data, 16, false) as usize;
+        let mut at = 32;
+        let mut signature = None;
+        for _ in 0..commands {
+            if u32_at(data, at, false) == LC_CODE_SIGNATURE {
+                let offset = u32_at(data, at + 8, false) as usize;
+                let size = u32_at(data, at + 12, false) as usize;
+                signature = Some(&data[offset..offset + size]);
+            }
+            at += u32_at(data, at + 4, false) as usize;
+        }
+        let Some(blob) = signature else {
+            return false;
+        };
+        let blobs = u32_at(blob, 8, true) as usize;
+        (0..blobs)
+            .map(|k| &blob[u32_at(blob, 16 + 8 * k, true) as usize..])
+            .filter(|directory| u32_at(directory, 0, true) == CODE_DIRECTORY)
+            .all(|directory| {
+                let hashes = u32_at(directory, 16, true) as usize;
+                let slots = u32_at(directory, 28, true) as usize;
+                let limit = u32_at(directory, 32, true) as usize;
+                let (size, kind, page) = (directory[36], directory[37], directory[39]);
+                let page = 1 << page;
+                size == 32
+                    && kind == 2
+                    && slots == limit.div_ceil(page)
+                    && (0..slots).all(|n| {
+                        let digest = Sha256::digest(&data[n * page..limit.min((n + 1) * page)]);
+                        directory[hashes + 32 * n..hashes + 32 * (n + 1)] == digest[..]
+                    })
+            })
+    }
+
     /// The libraries of every platform in every distributable FMU: the right object format
     /// and architecture, stripped to at most 1 MB, exporting exactly the standard's
-    /// functions, and on Linux no glibc symbol newer than 2.17. Ignored by the plain test
+    /// functions, on Linux no glibc symbol newer than 2.17, on arm64 macOS a signature that
+    /// matches. Ignored by the plain test
     /// run: `cargo xtask test` builds target/fmu-dist/ first and then runs it; without
     /// target/fmu-dist/ it fails.
     #[test]
@@ -497,6 +546,11 @@ mod tests {
                     assert!(library.stripped, "{what}: not stripped");
                     assert!(data.len() <= 1_000_000, "{what}: {} bytes", data.len());
                     assert_eq!(library.exports, expected, "{what}: exports");
+                    if (target.format, target.architecture)
+                        == (BinaryFormat::MachO, Architecture::Aarch64)
+                    {
+                        assert!(adhoc_signature_matches(&data), "{what}: signature");
+                    }
                     if target.format == BinaryFormat::Elf {
                         let glibc = library.newest_glibc.expect("needs glibc");
                         assert!(
