@@ -1296,6 +1296,18 @@ impl PlantModel {
             .expect("Model Exchange starts only with formulation = force_velocity")
     }
 
+    /// Logs the limit crossings of the FMU's own integration (the initial state, the
+    /// communication steps), where a pushing tendon means too loose an `rtol`.
+    fn log_own_excursions(&mut self, crossings: &[Excursion], log: &dyn Log) {
+        let rtol = self.tolerances().rtol;
+        log_excursions(
+            crossings,
+            &mut self.limits,
+            || co_simulation_cause(rtol),
+            log,
+        );
+    }
+
     /// Model Exchange: records the inputs as those of the latest event (or of the start);
     /// true when they differ from the ones recorded before, since the right-hand side jumps
     /// with them.
@@ -1419,13 +1431,7 @@ impl Model for PlantModel {
         );
         self.limits = Monitor::new();
         let crossings = self.limits.observe(&params, start_time, &state);
-        let rtol = self.tolerances().rtol;
-        log_excursions(
-            &crossings,
-            &mut self.limits,
-            || co_simulation_cause(rtol),
-            log,
-        );
+        self.log_own_excursions(&crossings, log);
         Ok(())
     }
 
@@ -1453,13 +1459,7 @@ impl Model for PlantModel {
                 self.limits = limits_before;
                 failure(&e)
             })?;
-        let rtol = self.tolerances().rtol;
-        log_excursions(
-            &crossings,
-            &mut self.limits,
-            || co_simulation_cause(rtol),
-            log,
-        );
+        self.log_own_excursions(&crossings, log);
         self.log_mode_changes(
             mode_before,
             format_args!("before t = {} s", Seconds(t_end)),

@@ -613,3 +613,32 @@ def test_a_physiological_excursion_is_logged_once(new_plant, version):
     recoveries = plant.logged("biceps tendon strain back below the rupture strain")
     assert len(recoveries) == 1, plant.messages
     assert len(plant.logged("rupture strain")) == 2, plant.messages
+
+
+@pytest.mark.parametrize("rtol", [0.1, 1e-6])
+def test_a_pushing_tendon_is_blamed_on_a_loose_rtol_once(plant_fmu, rtol):
+    """At rtol 0.1 the FMU's own integrator misplaces slack events and tendons push (down to
+    −8.9 N on the active pulse): each crossing is a warning, the cause (the FMU's rtol, not an
+    importer) comes with the first alone. At the default 1e-6 no tendon pushes."""
+    messages = []
+
+    def logger(*args):
+        messages.append(args[-1].decode())
+
+    simulate_fmu(
+        str(plant_fmu),
+        start_values={**scenario_start_values("active"), "rtol": rtol},
+        input=scenario_signals("active"),
+        stop_time=rm.SCENARIO_DURATION,
+        output_interval=1e-3,
+        logger=logger,
+        debug_logging=True,
+    )
+    pushing = [m for m in messages if "is negative at t =" in m]
+    explained = [m for m in pushing if f"integrator located the tendon's slack event too loosely at rtol = {rtol}" in m]
+    if rtol == 1e-6:
+        assert not pushing, pushing
+    else:
+        assert len(pushing) > 1, messages
+        assert explained == pushing[:1], pushing
+        assert not any("importer" in m for m in pushing), pushing
