@@ -99,6 +99,8 @@ pub enum DesignError {
     Weights(String),
     #[error("no stabilising LQR gain: {0}")]
     Riccati(#[from] RiccatiError),
+    #[error("integral_weight = {0}: it must be finite and positive")]
+    IntegralWeight(f64),
 }
 
 /// An LQR design at an operating point, made by [`design`]; its fields are the design's
@@ -109,7 +111,11 @@ pub struct Design<const N: usize = 8, const M: usize = 2> {
     pub weights: InputWeights<M>,
     pub linearization: Linearization<N, M>,
     pub gain: Gain<N, M>,
-    /// The largest real part of the eigenvalues of A − BK.
+    /// The gain of the angle error's integral ξ = ∫(θ − θr) dt, zero without integral action
+    /// (u = un − K (x − xn) − Kξ ξ).
+    pub integral_gain: [f64; M],
+    /// The largest real part of the eigenvalues of A − BK (of the augmented loop with integral
+    /// action).
     pub closed_loop_abscissa: f64,
     /// C⁻¹, formed once: the controller FMU reconstructs x̂ from y at every read of u.
     output_inverse: StateMatrix<N>,
@@ -122,9 +128,27 @@ pub fn design<const N: usize, const M: usize>(
     strategy: Strategy,
     weights: InputWeights<M>,
 ) -> Result<Design<N, M>, DesignError> {
+    design_with(p, angle, strategy, weights, None)
+}
+
+/// [`design`], with integral action when `integral_weight` is given: the LQI design of
+/// [`super::lqi::integral_gains`] with that weight.
+pub fn design_with<const N: usize, const M: usize>(
+    p: &Params<M>,
+    angle: f64,
+    strategy: Strategy,
+    weights: InputWeights<M>,
+    integral_weight: Option<f64>,
+) -> Result<Design<N, M>, DesignError> {
     let lin: Linearization<N, M> = linearize(p, &operating_point(p, angle)?);
     let q = strategy.state_weight(p, &lin);
-    let (gain, closed_loop_abscissa) = optimal_gain(&lin.a, &lin.b, &q, weights)?;
+    let (gain, integral_gain, closed_loop_abscissa) = match integral_weight {
+        None => {
+            let (gain, abscissa) = optimal_gain(&lin.a, &lin.b, &q, weights)?;
+            (gain, [0.0; M], abscissa)
+        }
+        Some(w) => super::lqi::integral_gains(&lin.a, &lin.b, &q, weights, w)?,
+    };
     let output_inverse = DMatrix::from_column_slice(N, N, lin.c.as_slice())
         .lu()
         .try_inverse()
@@ -134,6 +158,7 @@ pub fn design<const N: usize, const M: usize>(
         strategy,
         weights,
         gain,
+        integral_gain,
         closed_loop_abscissa,
         linearization: lin,
         output_inverse,
@@ -148,18 +173,8 @@ pub fn optimal_gain<const N: usize, const M: usize>(
     q: &StateMatrix<N>,
     weights: InputWeights<M>,
 ) -> Result<(Gain<N, M>, f64), DesignError> {
-    let InputWeights { r, muscle } = weights;
-    if !std::iter::once(r)
-        .chain(muscle)
-        .all(|w| w.is_finite() && w > 0.0)
-    {
-        return Err(DesignError::Weights(describe(&weights)));
-    }
+    let weight = input_weight(weights)?;
     let dynamic = |m: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, m);
-    let weight = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
-        M,
-        muscle.iter().map(|w| r * w),
-    ));
     let solution = solve_care(
         &dynamic(a.as_slice(), N, N),
         &dynamic(b.as_slice(), N, M),
@@ -170,6 +185,23 @@ pub fn optimal_gain<const N: usize, const M: usize>(
         Gain::from_column_slice(solution.gain.as_slice()),
         solution.closed_loop_abscissa,
     ))
+}
+
+/// The input weight R = r·diag(R1 … RM), checked.
+pub(super) fn input_weight<const M: usize>(
+    weights: InputWeights<M>,
+) -> Result<DMatrix<f64>, DesignError> {
+    let InputWeights { r, muscle } = weights;
+    if !std::iter::once(r)
+        .chain(muscle)
+        .all(|w| w.is_finite() && w > 0.0)
+    {
+        return Err(DesignError::Weights(describe(&weights)));
+    }
+    Ok(DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        M,
+        muscle.iter().map(|w| r * w),
+    )))
 }
 
 /// `r = …, R1 = …, R2 = …` as the thesis names the weights.

@@ -2,6 +2,9 @@
 //! observability, the algebraic Riccati equation and the LQR strategies.
 
 pub mod analysis;
+pub mod law;
 pub mod linearize;
+pub mod lqi;
 pub mod lqr;
 pub mod riccati;
+pub mod schedule;
