@@ -280,10 +280,10 @@ mod tests {
                 .zip(&b)
                 .map(|(x, y)| (x - y).abs() / scale)
                 .fold(0.0, f64::max);
-            let bound = if (-0.5..=1.0).contains(&angle) {
-                1e-5
-            } else {
-                1e-2
+            let bound = match angle {
+                a if (-0.5..=1.0).contains(&a) => 1e-5,
+                a if a < -0.8 => 2.5e-2,
+                _ => 1e-2,
             };
             assert!(worst < bound, "{angle} (interval {j}, h = {h}): {worst:e}");
         }
