@@ -89,6 +89,10 @@ pub enum Kind {
         declared_type: &'static Enumeration,
         start: i64,
     },
+    /// A flag, stored as 0 or 1.
+    Boolean { start: bool },
+    /// An integer in [min, max] (FMI 2 Integer: the range must fit in 32 bits).
+    Int64 { start: i64, min: i64, max: i64 },
 }
 
 /// One variable of an FMU's table.
@@ -108,7 +112,7 @@ impl Variable {
     pub fn min(&self) -> Option<f64> {
         match self.kind {
             Kind::Float64 { min, .. } => min,
-            Kind::Enumeration { .. } => None,
+            Kind::Enumeration { .. } | Kind::Boolean { .. } | Kind::Int64 { .. } => None,
         }
     }
 
@@ -116,7 +120,7 @@ impl Variable {
     pub fn max(&self) -> Option<f64> {
         match self.kind {
             Kind::Float64 { max, .. } => max,
-            Kind::Enumeration { .. } => None,
+            Kind::Enumeration { .. } | Kind::Boolean { .. } | Kind::Int64 { .. } => None,
         }
     }
 }
@@ -574,13 +578,18 @@ fn variable_xml(v: &Variable, derivative: Option<u32>) -> String {
             "    <Enumeration {attributes} declaredType=\"{}\" start=\"{start}\"/>\n",
             e(declared_type.name)
         ),
+        Kind::Boolean { start } => format!("    <Boolean {attributes} start=\"{start}\"/>\n"),
+        Kind::Int64 { start, min, max } => {
+            format!("    <Int64 {attributes} min=\"{min}\" max=\"{max}\" start=\"{start}\"/>\n")
+        }
     }
 }
 
 /// A ScalarVariable of the FMI 2 model description. The FMI 3 causalities, variabilities
 /// and initial values all exist in FMI 2.0 with the same meaning (2.2.7: the independent
 /// variable without start, parameters exact, calculated parameters and outputs calculated,
-/// inputs with a start and no initial); Float64 is Real, an Enumeration keeps its type.
+/// inputs with a start and no initial); Float64 is Real, Int64 Integer, an Enumeration and
+/// a Boolean keep their types.
 /// `derivative`: the index of the state it is the derivative of.
 fn fmi2_variable_xml(v: &Variable, derivative: Option<usize>) -> String {
     let e = xml_escape;
@@ -622,6 +631,15 @@ fn fmi2_variable_xml(v: &Variable, derivative: Option<usize>) -> String {
                 x,
                 r#"      <Enumeration declaredType="{}" start="{start}"/>"#,
                 e(declared_type.name)
+            );
+        }
+        Kind::Boolean { start } => {
+            let _ = writeln!(x, r#"      <Boolean start="{start}"/>"#);
+        }
+        Kind::Int64 { start, min, max } => {
+            let _ = writeln!(
+                x,
+                r#"      <Integer min="{min}" max="{max}" start="{start}"/>"#
             );
         }
     }

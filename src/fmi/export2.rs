@@ -1,6 +1,6 @@
 //! The FMI 2 C boundary: every fmi2 function of fmi2Functions.h for one [`Model`], mapped
 //! onto the same [`Instance`] as the FMI 3 functions: fmi2Real is Float64, fmi2Integer
-//! carries the Enumeration values, fmi2SetupExperiment and fmi2EnterInitializationMode
+//! carries the Enumeration and Int64 values, fmi2SetupExperiment and fmi2EnterInitializationMode
 //! together do what fmi3EnterInitializationMode does, and the instance's version
 //! ([`Version::Fmi2`]) gives the FMI 2.0 state machine (error and stepFailed states, no
 //! fmi2Get in "instantiated"). Co-simulation only: the Model Exchange functions, the
@@ -290,30 +290,64 @@ pub unsafe fn values<M: Model, P: Values>(
     }
 }
 
-/// fmi2GetInteger: the Enumeration variables' values (their items are numbered from 1).
-pub fn get_integers<M: Model>(
-    i: &mut Instance<M, Callbacks>,
+/// fmi2GetInteger: the Enumeration values (their items numbered from 1) and the Int64
+/// values.
+pub fn get_integers<M: Model, S: Sink>(
+    i: &mut Instance<M, S>,
     vrs: &[u32],
     values: &mut [fmi2Integer],
 ) -> Status {
     let mut wide = vec![0; vrs.len()];
     let status = i.get_int64(vrs, &mut wide);
-    if status == Status::Ok {
-        for (value, &item) in values.iter_mut().zip(&wide) {
-            *value = fmi2Integer::try_from(item).expect("enumeration items are few");
-        }
+    if status != Status::Ok {
+        return status;
+    }
+    for ((value, &item), &vr) in values.iter_mut().zip(&wide).zip(vrs) {
+        let Ok(narrow) = fmi2Integer::try_from(item) else {
+            let name = M::description().variable(vr).map_or("?", |v| v.name);
+            return i.error(format!(
+                "fmi2GetInteger: {name} = {item} does not fit in an fmi2Integer"
+            ));
+        };
+        *value = narrow;
     }
     status
 }
 
-/// fmi2SetInteger: values of Enumeration variables.
-pub fn set_integers<M: Model>(
-    i: &mut Instance<M, Callbacks>,
+/// fmi2SetInteger: values of Enumeration and Int64 variables.
+pub fn set_integers<M: Model, S: Sink>(
+    i: &mut Instance<M, S>,
     vrs: &[u32],
     values: &[fmi2Integer],
 ) -> Status {
     let wide: Vec<i64> = values.iter().map(|&v| i64::from(v)).collect();
     i.set_int64(vrs, &wide)
+}
+
+/// fmi2GetBoolean: fmi2True (1) or fmi2False (0).
+pub fn get_booleans<M: Model, S: Sink>(
+    i: &mut Instance<M, S>,
+    vrs: &[u32],
+    values: &mut [fmi2Boolean],
+) -> Status {
+    let mut flags = vec![false; vrs.len()];
+    let status = i.get_boolean(vrs, &mut flags);
+    if status == Status::Ok {
+        for (value, &flag) in values.iter_mut().zip(&flags) {
+            *value = fmi2Boolean::from(flag);
+        }
+    }
+    status
+}
+
+/// fmi2SetBoolean: fmi2Boolean is an int, and any value but 0 is true.
+pub fn set_booleans<M: Model, S: Sink>(
+    i: &mut Instance<M, S>,
+    vrs: &[u32],
+    values: &[fmi2Boolean],
+) -> Status {
+    let flags: Vec<bool> = values.iter().map(|&v| v != 0).collect();
+    i.set_boolean(vrs, &flags)
 }
 
 /// fmi2DoStep. noSetFMUStatePriorToCurrentPoint changes nothing: every state stays
@@ -537,11 +571,11 @@ macro_rules! export_fmi2 {
 
             $crate::export_fmi2!(@values fmi2GetReal, fmi2GetRealTYPE, *mut fmi2Real, Instance::get_float64);
             $crate::export_fmi2!(@values fmi2GetInteger, fmi2GetIntegerTYPE, *mut fmi2Integer, x::get_integers);
-            $crate::export_fmi2!(@no_type fmi2GetBoolean, fmi2GetBooleanTYPE, *mut fmi2Boolean, x::GET);
+            $crate::export_fmi2!(@values fmi2GetBoolean, fmi2GetBooleanTYPE, *mut fmi2Boolean, x::get_booleans);
             $crate::export_fmi2!(@no_type fmi2GetString, fmi2GetStringTYPE, *mut fmi2String, x::GET);
             $crate::export_fmi2!(@values fmi2SetReal, fmi2SetRealTYPE, *const fmi2Real, Instance::set_float64);
             $crate::export_fmi2!(@values fmi2SetInteger, fmi2SetIntegerTYPE, *const fmi2Integer, x::set_integers);
-            $crate::export_fmi2!(@no_type fmi2SetBoolean, fmi2SetBooleanTYPE, *const fmi2Boolean, allowed::SET);
+            $crate::export_fmi2!(@values fmi2SetBoolean, fmi2SetBooleanTYPE, *const fmi2Boolean, x::set_booleans);
             $crate::export_fmi2!(@no_type fmi2SetString, fmi2SetStringTYPE, *const fmi2String, allowed::SET);
 
             $crate::export_fmi2!(@shared fmi2GetFMUstate, fmi2GetFMUstateTYPE, get_fmu_state(state: *mut fmi2FMUstate));

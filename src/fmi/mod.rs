@@ -78,10 +78,19 @@ pub trait Model: Clone + 'static {
 
     fn set_float64(&mut self, vr: u32, value: f64);
 
-    /// The value of an Enumeration variable (accessed as Int64).
+    /// The value of an Enumeration or Int64 variable.
     fn int64(&self, vr: u32) -> i64;
 
     fn set_int64(&mut self, vr: u32, value: i64);
+
+    /// The value of a Boolean variable, stored as 0 or 1 like a Float64.
+    fn boolean(&self, vr: u32) -> bool {
+        self.float64(vr) != 0.0
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) {
+        self.set_float64(vr, f64::from(u8::from(value)));
+    }
 
     /// Computes the initial state from the parameters at `start_time`; the error names the
     /// offending parameter or the reason.

@@ -4,8 +4,8 @@ use super::description::{Causality, Kind};
 use super::rows::{Stored, Table};
 use crate::codec::{Reader, Writer};
 
-/// One value per row of the table (computed rows' entries unused), enumerations as their
-/// FMI value.
+/// One value per row of the table (computed rows' entries unused), enumerations and Int64
+/// values as their FMI value, Booleans as 0 or 1.
 #[derive(Clone)]
 pub struct Store {
     table: &'static Table,
@@ -30,7 +30,8 @@ impl Store {
             .iter()
             .map(|r| match r.variable.kind {
                 Kind::Float64 { start, .. } => start.unwrap_or(0.0),
-                Kind::Enumeration { start, .. } => start as f64,
+                Kind::Enumeration { start, .. } | Kind::Int64 { start, .. } => start as f64,
+                Kind::Boolean { start } => f64::from(u8::from(start)),
             })
             .collect();
         Self { table, values }
@@ -42,9 +43,14 @@ impl Store {
         self.values[self.table.slot(stored)]
     }
 
-    /// The FMI value of a stored enumeration.
+    /// The FMI value of a stored enumeration or Int64.
     pub fn choice(&self, stored: Stored) -> i64 {
         self.values[self.table.slot(stored)] as i64
+    }
+
+    /// The value of a stored Boolean.
+    pub fn flag(&self, stored: Stored) -> bool {
+        self.values[self.table.slot(stored)] != 0.0
     }
 
     /// The value of the row at `position`.
@@ -77,7 +83,8 @@ impl Store {
     /// Reads what [`Store::encode`] wrote into a store of the same table. A blob with an
     /// intact checksum can still hold values fmi3SetFloat64 would refuse (a foreign or
     /// crafted writer): every value must be finite, every parameter and input within its
-    /// range, and every enumeration value an item of its type.
+    /// range, every Boolean 0 or 1, every Int64 a whole number in its range, and every
+    /// enumeration value an item of its type.
     pub fn decode(&self, r: &mut Reader) -> Result<Self, String> {
         let malformed = |e: crate::codec::Malformed| e.0.to_string();
         let mut store = self.clone();
@@ -98,6 +105,9 @@ impl Store {
                     v.name
                 ));
             }
+            if let Some(why) = not_discrete(&v.kind, value) {
+                return Err(format!("{} = {value} {why}", v.name));
+            }
             if !self.is_enumeration(k) {
                 store.values[k] = value;
             }
@@ -113,5 +123,18 @@ impl Store {
             store.values[k] = value as f64;
         }
         Ok(store)
+    }
+}
+
+/// Why `value` cannot be the stored value of a Boolean or Int64 of `kind`, if it cannot.
+fn not_discrete(kind: &Kind, value: f64) -> Option<String> {
+    match *kind {
+        Kind::Boolean { .. } if value != 0.0 && value != 1.0 => Some("is not 0 or 1".into()),
+        Kind::Int64 { min, max, .. }
+            if value.fract() != 0.0 || !(min as f64..=max as f64).contains(&value) =>
+        {
+            Some(format!("is not a whole number in [{min}, {max}]"))
+        }
+        _ => None,
     }
 }

@@ -1,6 +1,6 @@
-//! Getting and setting values (fmi3Get/SetFloat64 and Int64, fmi2Get/SetReal and Integer):
-//! the checks of value references, types, counts, causality, state and range before a value
-//! reaches the model.
+//! Getting and setting values (fmi3Get/SetFloat64, Int64 and Boolean, fmi2Get/SetReal,
+//! Integer and Boolean): the checks of value references, types, counts, causality, state and
+//! range before a value reaches the model.
 
 use super::logging::Sink;
 use super::{Instance, State, Status, Version, allowed};
@@ -16,27 +16,47 @@ fn range(v: &Variable) -> (f64, f64) {
     )
 }
 
+/// The getters and setters a variable is accessed through.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Access {
+    Float,
+    /// Int64 (FMI 2: Integer): the Int64 and Enumeration variables.
+    Integer,
+    Boolean,
+}
+
+impl Access {
+    fn of(kind: &Kind) -> Self {
+        match kind {
+            Kind::Float64 { .. } => Self::Float,
+            Kind::Enumeration { .. } | Kind::Int64 { .. } => Self::Integer,
+            Kind::Boolean { .. } => Self::Boolean,
+        }
+    }
+}
+
 impl<M: Model, S: Sink> Instance<M, S> {
     /// The variable's type, for messages.
     fn kind_name(&self, kind: &Kind) -> &'static str {
         match kind {
             Kind::Float64 { .. } => self.names().float_type,
             Kind::Enumeration { .. } => self.names().enumeration_type,
+            Kind::Int64 { .. } => self.names().integer_type,
+            Kind::Boolean { .. } => "Boolean",
         }
     }
 
-    /// The variable `vr`, if it is of the kind `float` (Float64) or not (Enumeration).
+    /// The variable `vr`, if `access` is how it is accessed.
     fn variable(
         &mut self,
         function: &str,
         vr: u32,
-        float: bool,
+        access: Access,
     ) -> Result<&'static Variable, Status> {
         let Some(v) = M::description().variable(vr) else {
             return Err(self.error(format!("{function}: no variable has value reference {vr}")));
         };
-        let is_float = matches!(v.kind, Kind::Float64 { .. });
-        if is_float != float {
+        if Access::of(&v.kind) != access {
             return Err(self.error(format!(
                 "{function}: {} (value reference {vr}) is of type {}",
                 v.name,
@@ -142,7 +162,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return status;
         }
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            *value = match self.variable(f, vr, true) {
+            *value = match self.variable(f, vr, Access::Float) {
                 // The instance keeps the time (the experiment, the steps).
                 Ok(v) if v.causality == Causality::Independent => self.time,
                 Ok(_) => self.model.float64(vr),
@@ -153,7 +173,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Status {
-        let f = self.names().get_enumeration;
+        let f = self.names().get_integer;
         if let Err(status) = self.before_get(f, vrs) {
             return status;
         }
@@ -161,7 +181,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return status;
         }
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            if let Err(status) = self.variable(f, vr, false) {
+            if let Err(status) = self.variable(f, vr, Access::Integer) {
                 return status;
             }
             *value = self.model.int64(vr);
@@ -185,7 +205,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         // per call) and clamps the inputs.
         let mut status = Status::Ok;
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = match self.variable(f, vr, true) {
+            let v = match self.variable(f, vr, Access::Float) {
                 Ok(v) => v,
                 Err(status) => return status,
             };
@@ -225,9 +245,10 @@ impl<M: Model, S: Sink> Instance<M, S> {
         status
     }
 
-    /// fmi3SetInt64, fmi2SetInteger: Enumeration values, each an item of its type.
+    /// fmi3SetInt64, fmi2SetInteger: Enumeration values, each an item of its type, and
+    /// Int64 values, each in its range.
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Status {
-        let f = self.names().set_enumeration;
+        let f = self.names().set_integer;
         if let Err(status) = self.check(f, allowed::SET) {
             return status;
         }
@@ -235,35 +256,88 @@ impl<M: Model, S: Sink> Instance<M, S> {
             return status;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = match self.variable(f, vr, false) {
+            let v = match self.variable(f, vr, Access::Integer) {
                 Ok(v) => v,
                 Err(status) => return status,
             };
             if let Err(status) = self.settable(f, v) {
                 return status;
             }
-            let Kind::Enumeration { declared_type, .. } = v.kind else {
-                unreachable!("checked above");
-            };
-            if declared_type.name_of(value).is_none() {
-                let items: Vec<String> = declared_type
-                    .items
-                    .iter()
-                    .enumerate()
-                    .map(|(k, (item, _))| format!("{} = {item}", k + 1))
-                    .collect();
-                return self.error(format!(
-                    "{f}: {} = {value} is not an item of {} ({})",
-                    v.name,
-                    declared_type.name,
-                    items.join(", ")
-                ));
+            match v.kind {
+                Kind::Enumeration { declared_type, .. }
+                    if declared_type.name_of(value).is_none() =>
+                {
+                    let items: Vec<String> = declared_type
+                        .items
+                        .iter()
+                        .enumerate()
+                        .map(|(k, (item, _))| format!("{} = {item}", k + 1))
+                        .collect();
+                    return self.error(format!(
+                        "{f}: {} = {value} is not an item of {} ({})",
+                        v.name,
+                        declared_type.name,
+                        items.join(", ")
+                    ));
+                }
+                Kind::Int64 { min, max, .. } if !(min..=max).contains(&value) => {
+                    return self.error(format!(
+                        "{f}: {} = {value} is outside its range [{min}, {max}]",
+                        v.name
+                    ));
+                }
+                _ => {}
             }
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model.set_int64(vr, value);
         }
         self.initialized = false;
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Status {
+        let f = self.names().get_boolean;
+        if let Err(status) = self.before_get(f, vrs) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
+            return status;
+        }
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            if let Err(status) = self.variable(f, vr, Access::Boolean) {
+                return status;
+            }
+            *value = self.model.boolean(vr);
+        }
+        Status::Ok
+    }
+
+    /// fmi3SetBoolean, fmi2SetBoolean: every value reference is checked before any value
+    /// is applied.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        let f = self.names().set_boolean;
+        if let Err(status) = self.check(f, allowed::SET) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
+            return status;
+        }
+        for &vr in vrs {
+            let v = match self.variable(f, vr, Access::Boolean) {
+                Ok(v) => v,
+                Err(status) => return status,
+            };
+            if let Err(status) = self.settable(f, v) {
+                return status;
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model.set_boolean(vr, value);
+            if M::description().variable(vr).map(|v| v.causality) != Some(Causality::Input) {
+                self.initialized = false;
+            }
+        }
         Status::Ok
     }
 }

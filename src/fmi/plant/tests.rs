@@ -32,8 +32,11 @@ fn every_table_entry_maps_onto_the_model() {
                     }
                 }
             }
-            Kind::Enumeration { start, .. } => {
+            Kind::Enumeration { start, .. } | Kind::Int64 { start, .. } => {
                 assert_eq!(model.int64(v.value_reference), start, "{}", v.name);
+            }
+            Kind::Boolean { start } => {
+                assert_eq!(model.boolean(v.value_reference), start, "{}", v.name);
             }
         }
     }
