@@ -171,13 +171,50 @@ impl Rows {
             declared_type,
             start: C::default().value(),
         };
+        self.fixed(stored, name, description, kind);
+    }
+
+    /// A fixed Boolean parameter.
+    #[cfg_attr(
+        not(test),
+        expect(dead_code, reason = "the controller's first Boolean rows come next")
+    )]
+    pub fn boolean(&mut self, stored: Stored, name: &str, description: &str, start: bool) {
+        self.fixed(stored, name, description, Kind::Boolean { start });
+    }
+
+    /// A fixed Int64 parameter in [min, max], which must fit in 32 bits (FMI 2 Integer).
+    #[cfg_attr(
+        not(test),
+        expect(dead_code, reason = "the controller's first Int64 rows come next")
+    )]
+    pub fn integer(
+        &mut self,
+        stored: Stored,
+        name: &str,
+        description: &str,
+        start: i64,
+        (min, max): (i64, i64),
+    ) {
+        let fits = |n: i64| i32::try_from(n).is_ok();
+        assert!(
+            fits(min) && fits(max) && (min..=max).contains(&start),
+            "{name}: start {start} outside [{min}, {max}], or a bound beyond 32 bits"
+        );
+        self.fixed(stored, name, description, Kind::Int64 { start, min, max });
+    }
+
+    /// A fixed parameter of `kind`, set exactly.
+    fn fixed(&mut self, stored: Stored, name: &str, description: &str, kind: Kind) {
+        let (causality, variability, initial) = PARAMETER;
+        let source = Source::Stored(stored);
         self.push(
-            Source::Stored(stored),
+            source,
             name,
             description,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
+            causality,
+            variability,
+            initial,
             kind,
         );
     }

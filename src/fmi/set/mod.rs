@@ -10,6 +10,8 @@ mod plant_rows;
 /// The sets of one and twelve muscles are written as set files.
 #[cfg(all(test, feature = "set-files"))]
 mod tests;
+#[cfg(test)]
+mod typed_tests;
 
 use super::description::{Description, Enumeration};
 use super::rows::{Row, Table};
