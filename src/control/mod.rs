@@ -2,6 +2,7 @@
 //! observability, the algebraic Riccati equation and the LQR strategies.
 
 pub mod analysis;
+pub mod delay;
 pub mod linearize;
 pub mod lqr;
 pub mod riccati;
