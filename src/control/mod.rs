@@ -7,5 +7,6 @@ pub mod law;
 pub mod linearize;
 pub mod lqi;
 pub mod lqr;
+pub mod predictor;
 pub mod riccati;
 pub mod schedule;

@@ -29,7 +29,7 @@ pub const DEFAULT_GRID: Grid = Grid {
 };
 
 /// The largest grid the controller FMU offers (its calculated parameters have room for it).
-pub const MAX_POINTS: usize = 64;
+pub const MAX_POINTS: usize = 48;
 
 /// The grid's design settings.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -424,6 +424,9 @@ impl Description {
     /// An FMI 2 `<Unknown>`: the variable and its dependencies by index, ascending.
     fn fmi2_unknown(&self, vr: u32, dependencies: &[u32]) -> String {
         let index = self.index(vr);
+        if std::ptr::eq(dependencies, EVERY_KNOWN) {
+            return format!(r#"<Unknown index="{index}"/>"#);
+        }
         if dependencies.is_empty() {
             return format!(r#"<Unknown index="{index}" dependencies=""/>"#);
         }
@@ -526,7 +529,15 @@ impl Description {
     }
 }
 
+/// The dependency list that stands for every known (the attribute left out, as both
+/// standards read it), recognised by its address (a non-empty static, which no empty list
+/// shares).
+pub static EVERY_KNOWN: &[u32] = &[u32::MAX];
+
 fn unknown(element: &str, vr: u32, dependencies: &[u32]) -> String {
+    if std::ptr::eq(dependencies, EVERY_KNOWN) {
+        return format!(r#"<{element} valueReference="{vr}"/>"#);
+    }
     if dependencies.is_empty() {
         return format!(r#"<{element} valueReference="{vr}" dependencies=""/>"#);
     }

@@ -34,6 +34,52 @@ pub enum Stored {
     MinExcitation,
     MaxExcitation,
     OperatingAngle,
+    /// A setting of the controller beyond the thesis's design (issue 16).
+    Control(Control),
+}
+
+/// The controller's reference inputs and its integral-action, scheduling and delay settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Control {
+    ReferenceAngle,
+    ReferenceVelocity,
+    Tracking,
+    IntegralAction,
+    IntegralWeight,
+    Scheduling,
+    ScheduleMin,
+    ScheduleMax,
+    SchedulePoints,
+    Feedforward,
+    FeedbackDelay,
+    Predictor,
+}
+
+impl Control {
+    pub const ALL: [Self; 12] = [
+        Self::ReferenceAngle,
+        Self::ReferenceVelocity,
+        Self::Tracking,
+        Self::IntegralAction,
+        Self::IntegralWeight,
+        Self::Scheduling,
+        Self::ScheduleMin,
+        Self::ScheduleMax,
+        Self::SchedulePoints,
+        Self::Feedforward,
+        Self::FeedbackDelay,
+        Self::Predictor,
+    ];
+}
+
+/// An entry of grid point j of the controller's gain schedule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ScheduleEntry {
+    Angle,
+    State(usize),
+    Excitation(usize),
+    Gain(usize, usize),
+    IntegralGain(usize),
 }
 
 /// Room for this many muscles in [`Stored::code`] (the monitor's limit).
@@ -46,8 +92,9 @@ const MUSCLE: usize = LIMB + 6;
 const OPTIONS: usize = MUSCLE + 8 * MUSCLES;
 const INITIAL: usize = OPTIONS + 7;
 const DESIGN: usize = INITIAL + 2 + 4 * MUSCLES;
+const CONTROL: usize = DESIGN + 5 + MUSCLES;
 /// The number of codes [`Stored::code`] gives.
-const CODES: usize = DESIGN + 5 + MUSCLES;
+const CODES: usize = CONTROL + Control::ALL.len();
 
 impl Stored {
     /// A dense number for every stored value of up to 24 muscles: the store's slots are an
@@ -75,6 +122,7 @@ impl Stored {
             Self::MinExcitation => design + 2 + m,
             Self::MaxExcitation => design + 3 + m,
             Self::OperatingAngle => design + 4 + m,
+            Self::Control(c) => CONTROL + c as usize,
         }
     }
 }
@@ -190,6 +238,12 @@ pub enum Source {
     OperatingExcitation(usize),
     /// The controller's excitation output of muscle i.
     Excitation(usize),
+    /// The controller's integral gain Kξ of muscle i.
+    IntegralGain(usize),
+    /// The controller's state ξ = ∫(θ − θr) dt.
+    Integral,
+    /// An entry of grid point j (0-based) of the controller's schedule.
+    Schedule(usize, ScheduleEntry),
 }
 
 /// One variable and where its value comes from.
@@ -367,6 +421,7 @@ mod tests {
         for i in 0..m {
             all.extend(MuscleField::ALL.map(|f| Stored::Muscle(i, f)));
         }
+        all.extend(Control::ALL.map(Stored::Control));
         let mut codes: Vec<usize> = all.iter().map(|s| s.code()).collect();
         codes.sort_unstable();
         codes.dedup();

@@ -110,3 +110,21 @@ pub const GAIN_PER_VELOCITY: Quantity = Quantity {
     name: "GainPerVelocity",
     unit: &SECOND_PER_METRE,
 };
+
+pub const RADIAN_SECOND: Unit = unit("rad.s", 0, 0, 1, 1);
+pub const PER_RADIAN_SECOND: Unit = unit("1/(rad.s)", 0, 0, -1, -1);
+pub const PER_SECOND2: Unit = unit("1/s2", 0, 0, -2, 0);
+/// The angle error's integral ξ = ∫(θ − θr) dt.
+pub const ANGLE_INTEGRAL: Quantity = Quantity {
+    name: "AngleIntegral",
+    unit: &RADIAN_SECOND,
+};
+pub const GAIN_PER_ANGLE_INTEGRAL: Quantity = Quantity {
+    name: "GainPerAngleIntegral",
+    unit: &PER_RADIAN_SECOND,
+};
+/// The integral action's weight relative to the angle's.
+pub const INTEGRAL_WEIGHT: Quantity = Quantity {
+    name: "IntegralWeight",
+    unit: &PER_SECOND2,
+};

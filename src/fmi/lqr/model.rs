@@ -1,10 +1,16 @@
-//! The controller model behind a set's LQR FMU: its table's rows mapped onto a [`Design`].
+//! The controller model behind a set's LQR FMU: its table's rows mapped onto a [`Design`],
+//! or a [`Schedule`] of designs, and the controller's state: the angle error's integral and
+//! the past signals of a feedback delay.
 
+use super::history::{History, Sample};
 use crate::codec::{Reader, Writer};
-use crate::control::lqr::{Design, DesignError, InputWeights, Limits, Strategy, design};
+use crate::control::law::{Excitation, Law, Reference};
+use crate::control::lqr::{Design, DesignError, InputWeights, Limits, Strategy, design_with};
+use crate::control::predictor::Predictor;
+use crate::control::schedule::{Grid, Schedule};
 use crate::fmi::description::Description;
 use crate::fmi::parameters::{self, choice};
-use crate::fmi::rows::{Source, Stored, Table};
+use crate::fmi::rows::{Control, ScheduleEntry, Source, Stored, Table};
 use crate::fmi::set::SetSpec;
 use crate::fmi::store::Store;
 use crate::fmi::{Category, Log, Model, StepFailure};
@@ -20,6 +26,17 @@ pub struct LqrModel<S: SetSpec, const M: usize, const N: usize> {
     /// excitations follow them until the next design, whatever was set since.
     pub(super) designed_for: Store,
     pub(super) design: Design<N, M>,
+    /// The designs of the grid, with scheduling.
+    pub(super) schedule: Option<Schedule<N, M>>,
+    /// ξ = ∫(θ − θr) dt, with integral action.
+    integral: f64,
+    /// The time of the present communication point.
+    time: f64,
+    history: History<N, M>,
+    /// With a delay and `predictor`, the linear model that predicts over it.
+    predictor: Option<Predictor<N, M>>,
+    /// Whether the reference is outside the schedule (warned once per excursion).
+    outside: bool,
     set: PhantomData<S>,
 }
 
@@ -34,13 +51,46 @@ fn limits(values: &Store) -> Limits {
     }
 }
 
+fn flag(values: &Store, c: Control) -> bool {
+    values.value(Stored::Control(c)) != 0.0
+}
+
+fn setting(values: &Store, c: Control) -> f64 {
+    values.value(Stored::Control(c))
+}
+
+/// The integral weight when `values` ask for integral action.
+fn integral_weight(values: &Store) -> Option<f64> {
+    flag(values, Control::IntegralAction).then(|| setting(values, Control::IntegralWeight))
+}
+
+fn grid(values: &Store) -> Grid {
+    Grid {
+        min: setting(values, Control::ScheduleMin),
+        max: setting(values, Control::ScheduleMax),
+        points: setting(values, Control::SchedulePoints) as usize,
+    }
+}
+
+/// The design and schedule `values` call for.
+type Designs<const N: usize, const M: usize> = (Design<N, M>, Option<Schedule<N, M>>);
+
+/// The predictor `values` ask for: with `predictor` and a delay.
+fn predictor<const N: usize, const M: usize>(
+    values: &Store,
+    design: &Design<N, M>,
+) -> Option<Predictor<N, M>> {
+    (flag(values, Control::Predictor) && setting(values, Control::FeedbackDelay) > 0.0)
+        .then(|| Predictor::new(&design.linearization))
+}
+
 impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
     fn table() -> &'static Table {
         &S::tables().expect("instantiation checked the set").lqr
     }
 
-    /// The design `values` call for; the error names the parameters at fault.
-    fn design_for(values: &Store) -> Result<Design<N, M>, String> {
+    /// The design and schedule `values` call for; the error names the parameters at fault.
+    fn design_for(values: &Store) -> Result<Designs<N, M>, String> {
         let params = parameters::params(values, &parameters::template::<S, M>());
         params.validate().map_err(|e| e.to_string())?;
         let limits = limits(values);
@@ -60,32 +110,157 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             muscle: std::array::from_fn(|i| values.value(Stored::InputWeight(i))),
         };
         let angle = values.value(Stored::OperatingAngle);
-        design::<N, M>(&params, angle, strategy(values), weights).map_err(|e| match e {
-            DesignError::OperatingPoint(_) => format!("operating_angle = {angle} rad: {e}"),
-            _ => e.to_string(),
+        let integral = integral_weight(values);
+        let design = design_with::<N, M>(&params, angle, strategy(values), weights, integral)
+            .map_err(|e| match e {
+                DesignError::OperatingPoint(_) => format!("operating_angle = {angle} rad: {e}"),
+                _ => e.to_string(),
+            })?;
+        let schedule = flag(values, Control::Scheduling)
+            .then(|| {
+                let grid = grid(values);
+                Schedule::design(&params, strategy(values), weights, integral, grid).map_err(|e| {
+                    format!(
+                        "schedule.min_angle = {}, schedule.max_angle = {}, schedule.points = {}: {e}",
+                        grid.min, grid.max, grid.points
+                    )
+                })
+            })
+            .transpose()?;
+        Ok((design, schedule))
+    }
+
+    fn designed(values: &Store) -> Self {
+        let (design, schedule) = Self::design_for(values).expect("the default design exists");
+        Self {
+            store: values.clone(),
+            designed_for: values.clone(),
+            predictor: predictor(values, &design),
+            design,
+            schedule,
+            integral: 0.0,
+            time: 0.0,
+            history: History::default(),
+            outside: false,
+            set: PhantomData,
+        }
+    }
+
+    fn signals(&self) -> [f64; N] {
+        std::array::from_fn(|k| self.store.value(Stored::Signal(k)))
+    }
+
+    /// The signals the law acts on: the present ones, or those of `feedback_delay` ago.
+    fn delayed_signals(&self) -> [f64; N] {
+        let delay = setting(&self.designed_for, Control::FeedbackDelay);
+        let now = self.signals();
+        if delay == 0.0 {
+            return now;
+        }
+        self.history.signals_at(self.time - delay, self.time, &now)
+    }
+
+    /// The state the law acts on: C⁻¹ of the delayed signals, or with the predictor the
+    /// linear model's state now from them and the excitations sent since.
+    fn estimate(&self, delayed: &[f64; N]) -> [f64; N] {
+        let x = self.design.reconstruct(delayed);
+        let Some(predictor) = &self.predictor else {
+            return x;
+        };
+        let since = self.time - setting(&self.designed_for, Control::FeedbackDelay);
+        let samples: Vec<&Sample<N, M>> = self.history.samples().collect();
+        let segments = samples.iter().enumerate().map(|(k, s)| {
+            let end = samples.get(k + 1).map_or(self.time, |next| next.time);
+            (end.min(self.time) - s.time.max(since), s.excitation)
+        });
+        predictor.predict(&x, segments)
+    }
+
+    /// The reference the law follows, clamped into the schedule; None to hold the design.
+    fn reference(&self) -> Option<Reference> {
+        let values = &self.designed_for;
+        let follows = flag(values, Control::Tracking) || self.schedule.is_some();
+        follows.then(|| {
+            let angle = self.store.value(Stored::Control(Control::ReferenceAngle));
+            let velocity = self
+                .store
+                .value(Stored::Control(Control::ReferenceVelocity));
+            let angle = match &self.schedule {
+                Some(s) => angle.clamp(s.range().0, s.range().1),
+                None => angle,
+            };
+            Reference { angle, velocity }
         })
     }
 
-    /// u = un − K (C⁻¹y − xn) within [u_min, u_max] of the design. Signals so large that
-    /// K (x̂ − xn) overflows saturate: the law is evaluated on the deviation scaled to at
-    /// most 1 and scaled back, which gives ±∞ at worst, never NaN.
-    pub(super) fn excitation(&self) -> [f64; M] {
-        let y: [f64; N] = std::array::from_fn(|k| self.store.value(Stored::Signal(k)));
-        let limits = limits(&self.designed_for);
-        let u = self.design.control(&self.design.reconstruct(&y), limits);
-        if u.iter().all(|u| u.is_finite()) {
-            return u;
+    /// The law at the reference: the design's, or the schedule's there (with the design's
+    /// holding excitations unless feedforward).
+    fn law(&self, reference: Option<Reference>) -> Law<N, M> {
+        match (&self.schedule, reference) {
+            (Some(schedule), Some(r)) => {
+                let mut law = schedule.at(r.angle);
+                if !flag(&self.designed_for, Control::Feedforward) {
+                    law.u_op = self.design.linearization.u;
+                }
+                law
+            }
+            _ => Law::of(&self.design),
         }
-        let lin = &self.design.linearization;
-        let yn = lin.c * SVector::from(lin.x);
+    }
+
+    /// The excitations now and the angle error the integral grows by.
+    fn command(&self) -> (Excitation<M>, f64, Law<N, M>) {
+        let y = self.delayed_signals();
+        let x = self.estimate(&y);
+        let reference = self.reference();
+        let law = self.law(reference);
+        let limits = limits(&self.designed_for);
+        let mut command = law.excitation(&x, reference, self.integral, limits);
+        if !command.applied.iter().all(|u| u.is_finite()) {
+            command.applied = self.saturated(&law, &y, reference, limits);
+        }
+        let error = x[0] - law.target(reference)[0];
+        (command, error, law)
+    }
+
+    /// The law for signals so large that K (x̂ − x*) overflows: evaluated on the deviation
+    /// scaled to at most 1 and scaled back, which gives ±∞ at worst, never NaN.
+    fn saturated(
+        &self,
+        law: &Law<N, M>,
+        y: &[f64; N],
+        reference: Option<Reference>,
+        limits: Limits,
+    ) -> [f64; M] {
+        let target = law.target(reference);
         // Halves, so that the deviation itself cannot overflow.
-        let half: [f64; N] = std::array::from_fn(|k| y[k] / 2.0 - yn[k] / 2.0);
+        let half_x = self.design.reconstruct(&y.map(|v| v / 2.0));
+        let half: [f64; N] = std::array::from_fn(|k| half_x[k] - target[k] / 2.0);
         let scale = half.iter().fold(0.0_f64, |m, e| m.max(e.abs()));
-        let direction =
-            self.design.gain * SVector::from(self.design.reconstruct(&half.map(|e| e / scale)));
+        let direction = law.gain * SVector::from(half.map(|e| e / scale));
         std::array::from_fn(|i| {
-            (lin.u[i] - direction[i] * (2.0 * scale)).clamp(limits.min, limits.max)
+            (law.u_op[i] - direction[i] * (2.0 * scale) - law.integral_gain[i] * self.integral)
+                .clamp(limits.min, limits.max)
         })
+    }
+
+    /// u = un − K (x̂ − x*) − Kξ ξ within [u_min, u_max] of the design.
+    pub(super) fn excitation(&self) -> [f64; M] {
+        self.command().0.applied
+    }
+
+    /// The law at grid point j (0-based) of the schedule, or the design's.
+    fn grid_point(&self, j: usize) -> (f64, Law<N, M>) {
+        match &self.schedule {
+            Some(s) => {
+                let j = j.min(s.angles.len() - 1);
+                (s.angles[j], s.laws[j].clone())
+            }
+            None => (
+                self.designed_for.value(Stored::OperatingAngle),
+                Law::of(&self.design),
+            ),
+        }
     }
 
     /// The value of a computed variable, by its source; None for a source no controller
@@ -97,6 +272,18 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             Source::Gain(i, k) => self.design.gain[(i, k)],
             Source::OperatingState(k) => lin.x[k],
             Source::OperatingExcitation(i) => lin.u[i],
+            Source::IntegralGain(i) => self.design.integral_gain[i],
+            Source::Integral => self.integral,
+            Source::Schedule(j, entry) => {
+                let (angle, law) = self.grid_point(j);
+                match entry {
+                    ScheduleEntry::Angle => angle,
+                    ScheduleEntry::State(k) => law.x_op[k],
+                    ScheduleEntry::Excitation(i) => law.u_op[i],
+                    ScheduleEntry::Gain(i, k) => law.gain[(i, k)],
+                    ScheduleEntry::IntegralGain(i) => law.integral_gain[i],
+                }
+            }
             Source::Stored(stored) => self.store.value(stored),
             Source::Time
             | Source::Physical(_)
@@ -105,6 +292,28 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             | Source::Guard(_)
             | Source::Holding(_) => return None,
         })
+    }
+
+    /// Warns once when the reference leaves the schedule's range, and once when it returns.
+    fn watch_reference(&mut self, log: &dyn Log) {
+        let Some(schedule) = &self.schedule else {
+            return;
+        };
+        let angle = self.store.value(Stored::Control(Control::ReferenceAngle));
+        let (low, high) = schedule.range();
+        let outside = !(low..=high).contains(&angle);
+        if outside && !self.outside {
+            log.log(
+                Category::Warning,
+                &format!(
+                    "reference.angle = {angle} rad is outside the schedule [{low}, {high}] \
+                     rad at t = {} s: the law of {} rad is used until it returns",
+                    self.time,
+                    angle.clamp(low, high)
+                ),
+            );
+        }
+        self.outside = outside;
     }
 }
 
@@ -124,17 +333,11 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         let cached = S::tables()
             .expect("instantiation checked the set")
             .default_design
-            .get_or_init(|| Box::new(Self::design_for(&store).expect("the default design exists")));
-        let design = cached
-            .downcast_ref::<Design<N, M>>()
+            .get_or_init(|| Box::new(Self::designed(&store)));
+        cached
+            .downcast_ref::<Self>()
             .expect("the set's size is the model's")
-            .clone();
-        Self {
-            designed_for: store.clone(),
-            store,
-            design,
-            set: PhantomData,
-        }
+            .clone()
     }
 
     fn float64(&self, vr: u32) -> f64 {
@@ -166,24 +369,60 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         self.set_float64(vr, value as f64);
     }
 
-    fn initialize(&mut self, _start_time: f64, log: &dyn Log) -> Result<(), String> {
-        self.design = Self::design_for(&self.store)?;
+    fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
+        (self.design, self.schedule) = Self::design_for(&self.store)?;
         self.designed_for = self.store.clone();
+        self.predictor = predictor(&self.store, &self.design);
+        self.integral = 0.0;
+        self.time = start_time;
+        self.history = History::default();
+        self.outside = false;
+        let scheduled = self.schedule.as_ref().map_or(String::new(), |s| {
+            let (low, high) = s.range();
+            format!(
+                ", scheduled on {} angles over [{low}, {high}] rad",
+                s.angles.len()
+            )
+        });
         log.log(
             Category::Events,
             &format!(
-                "designed the {} LQR at θn = {} rad, r = {}: closed-loop spectral abscissa {}",
+                "designed the {} LQR{} at θn = {} rad, r = {}: closed-loop spectral abscissa {}{scheduled}",
                 strategy(&self.store).name(),
+                if integral_weight(&self.store).is_some() { "I" } else { "" },
                 self.store.value(Stored::OperatingAngle),
                 self.store.value(Stored::InputScale),
                 self.design.closed_loop_abscissa
             ),
         );
+        self.watch_reference(log);
         Ok(())
     }
 
-    fn step(&mut self, _t_end: f64, _log: &dyn Log) -> Result<(), StepFailure> {
-        // No state: the excitations follow the signals at every instant.
+    fn step(&mut self, t_end: f64, log: &dyn Log) -> Result<(), StepFailure> {
+        let values = &self.designed_for;
+        let delay = setting(values, Control::FeedbackDelay);
+        let (command, error, law) = self.command();
+        if integral_weight(values).is_some() {
+            let limits = limits(values);
+            if law.integrates(&command, error, limits) {
+                let bound = law.integral_bound(limits);
+                self.integral = (self.integral + (t_end - self.time) * error).clamp(-bound, bound);
+            }
+        }
+        if let Some(predictor) = &mut self.predictor {
+            predictor.prepare(t_end - self.time);
+        }
+        if delay > 0.0 {
+            let sample = Sample {
+                time: self.time,
+                signals: self.signals(),
+                excitation: command.applied,
+            };
+            self.history.record(sample, delay);
+        }
+        self.time = t_end;
+        self.watch_reference(log);
         Ok(())
     }
 
@@ -191,6 +430,8 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         let mut w = Writer(out);
         self.store.encode(&mut w);
         self.designed_for.encode(&mut w);
+        w.f64(self.integral).f64(self.time).u8(self.outside as u8);
+        self.history.encode(&mut w);
     }
 
     fn decode(bytes: &[u8], _initialized: bool) -> Result<Self, String> {
@@ -199,14 +440,25 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         let malformed = |e: String| format!("malformed controller state: {e}");
         let store = empty.decode(&mut r).map_err(malformed)?;
         let designed_for = empty.decode(&mut r).map_err(malformed)?;
-        r.finish().map_err(|e| malformed(e.0.to_string()))?;
+        let field = |e: crate::codec::Malformed| malformed(e.0.to_string());
+        let integral = r.f64().map_err(field)?;
+        let time = r.f64().map_err(field)?;
+        let outside = r.u8().map_err(field)? != 0;
+        let history = History::decode(&mut r).map_err(field)?;
+        r.finish().map_err(field)?;
         // The design is a function of its parameters: recompute it.
-        let design = Self::design_for(&designed_for)
+        let (design, schedule) = Self::design_for(&designed_for)
             .map_err(|e| format!("the saved design parameters admit no design: {e}"))?;
         Ok(Self {
+            predictor: predictor(&designed_for, &design),
             store,
             designed_for,
             design,
+            schedule,
+            integral,
+            time,
+            history,
+            outside,
             set: PhantomData,
         })
     }

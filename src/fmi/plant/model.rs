@@ -239,6 +239,9 @@ impl<S: SetSpec, const M: usize, const N: usize, const NF: usize, const R: usize
             Source::Gain(..)
             | Source::OperatingState(_)
             | Source::OperatingExcitation(_)
+            | Source::IntegralGain(_)
+            | Source::Integral
+            | Source::Schedule(..)
             | Source::Excitation(_) => return None,
         })
     }

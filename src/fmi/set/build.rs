@@ -175,19 +175,11 @@ impl Rows {
     }
 
     /// A fixed Boolean parameter.
-    #[cfg_attr(
-        not(test),
-        expect(dead_code, reason = "the controller's first Boolean rows come next")
-    )]
     pub fn boolean(&mut self, stored: Stored, name: &str, description: &str, start: bool) {
         self.fixed(stored, name, description, Kind::Boolean { start });
     }
 
     /// A fixed Int64 parameter in [min, max], which must fit in 32 bits (FMI 2 Integer).
-    #[cfg_attr(
-        not(test),
-        expect(dead_code, reason = "the controller's first Int64 rows come next")
-    )]
     pub fn integer(
         &mut self,
         stored: Stored,

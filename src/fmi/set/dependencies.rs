@@ -3,7 +3,7 @@
 //! references through the rows.
 
 use super::layout::Layout;
-use crate::fmi::description::{Causality, ModelExchange};
+use crate::fmi::description::{Causality, EVERY_KNOWN, ModelExchange};
 use crate::fmi::rows::{Limb, MuscleField, MuscleQuantity, Physical, Row, Source, Stored};
 
 type Unknowns = Vec<(u32, &'static [u32])>;
@@ -236,34 +236,41 @@ pub fn plant_initial_unknowns(rows: &[Row], layout: Layout, m: usize) -> Unknown
 /// (feedthrough) and, at initialisation, the design; the design's results follow the
 /// plant's and the design's parameters.
 pub fn lqr_structure(rows: &[Row]) -> (Unknowns, Unknowns) {
-    let signals: Vec<Source> = rows
+    let inputs: Vec<Source> = rows
         .iter()
-        .filter(|r| matches!(r.source, Source::Stored(Stored::Signal(_))))
+        .filter(|r| r.variable.causality == Causality::Input)
         .map(|r| r.source)
         .collect();
     let design: Vec<Source> = rows
         .iter()
-        .filter(|r| {
-            r.variable.causality == Causality::Parameter
-                && !matches!(r.source, Source::Stored(Stored::Signal(_)))
-        })
+        .filter(|r| r.variable.causality == Causality::Parameter)
         .map(|r| r.source)
         .collect();
-    let signal_vrs = vrs(rows, signals.iter().copied());
+    let input_vrs = vrs(rows, inputs.iter().copied());
     let design_vrs = vrs(rows, design.iter().copied());
-    let excitation_vrs = vrs(rows, signals.into_iter().chain(design));
+    let excitation_vrs = vrs(rows, inputs.into_iter().chain(design));
     let mut outputs = vec![];
     let mut initial_unknowns = vec![];
     for r in rows {
         let vr = r.variable.value_reference;
         match r.source {
             Source::Excitation(_) => {
-                outputs.push((vr, signal_vrs));
+                outputs.push((vr, input_vrs));
                 initial_unknowns.push((vr, excitation_vrs));
             }
-            Source::Gain(..) | Source::OperatingState(_) | Source::OperatingExcitation(_) => {
+            // A state: it depends on no input at the instant, and starts at 0.
+            Source::Integral => {
+                outputs.push((vr, &[][..]));
+                initial_unknowns.push((vr, &[][..]));
+            }
+            Source::Gain(..)
+            | Source::OperatingState(_)
+            | Source::OperatingExcitation(_)
+            | Source::IntegralGain(_) => {
                 initial_unknowns.push((vr, design_vrs));
             }
+            // Thousands of them: their lists would make the description megabytes long.
+            Source::Schedule(..) => initial_unknowns.push((vr, EVERY_KNOWN)),
             _ => {}
         }
     }

@@ -2,7 +2,7 @@
 //! published value references and names (`u1`, `holding.u1`, `R1`); every other set gets the
 //! general layout of docs/muscle_sets.md ("FMU variables of a set"), with room for 24 muscles.
 
-use crate::fmi::rows::{Limb, MuscleQuantity, Physical, Source, Stored};
+use crate::fmi::rows::{Limb, MuscleQuantity, Physical, ScheduleEntry, Source, Stored};
 use crate::muscle_set::MuscleSet;
 
 /// The two layouts.
@@ -35,6 +35,30 @@ mod general {
     pub const MUSCLE_PARAMETER: u32 = 10000;
 }
 
+/// The controller's settings of issue 16 at 540 + their [`Control`] order, in both layouts.
+///
+/// [`Control`]: crate::fmi::rows::Control
+const CONTROL: u32 = 540;
+const INTEGRAL: u32 = 552;
+/// Kξ of muscle i at 560 + i (0-based): room for 24 muscles.
+const INTEGRAL_GAIN: u32 = 560;
+
+/// Grid point j (0-based) of the schedule at 1 000 000 + 10 000 (j + 1): its angle at +0,
+/// un_i at +100 + i, Kξ_i at +200 + i, xn_k at +300 + k, K[i,k] at +1000 + 100 i + k
+/// (1-based i, k).
+fn schedule_vr(j: usize, entry: ScheduleEntry) -> u32 {
+    let n = |k: usize| k as u32;
+    1_000_000
+        + 10_000 * (n(j) + 1)
+        + match entry {
+            ScheduleEntry::Angle => 0,
+            ScheduleEntry::Excitation(i) => 100 + n(i) + 1,
+            ScheduleEntry::IntegralGain(i) => 200 + n(i) + 1,
+            ScheduleEntry::State(k) => 300 + n(k) + 1,
+            ScheduleEntry::Gain(i, k) => 1000 + 100 * (n(i) + 1) + n(k) + 1,
+        }
+}
+
 impl Layout {
     pub fn of(set: &MuscleSet) -> Self {
         // The published forearm layout has room for two muscles only.
@@ -65,6 +89,10 @@ impl Layout {
             Source::Stored(Stored::MinExcitation) => Some(504),
             Source::Stored(Stored::MaxExcitation) => Some(505),
             Source::Stored(Stored::OperatingAngle) => Some(506),
+            Source::Stored(Stored::Control(c)) => Some(CONTROL + c as u32),
+            Source::Integral => Some(INTEGRAL),
+            Source::IntegralGain(i) => Some(INTEGRAL_GAIN + n(i)),
+            Source::Schedule(j, entry) => Some(schedule_vr(j, entry)),
             _ => None,
         };
         if let Some(vr) = shared {

@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 
 /// The quantity of force–velocity state k and of K's column k (K maps a state deviation
 /// onto a dimensionless excitation: the inverse unit of the state).
-fn state_quantities(k: usize, m: usize) -> (&'static Quantity, &'static Quantity) {
+pub(super) fn state_quantities(k: usize, m: usize) -> (&'static Quantity, &'static Quantity) {
     match k {
         0 => (&q::ANGLE, &q::GAIN_PER_ANGLE),
         1 => (&q::ANGULAR_VELOCITY, &q::GAIN_PER_ANGULAR_VELOCITY),
@@ -162,6 +162,8 @@ pub fn lqr_rows(set: &MuscleSet, enumerations: &Enumerations) -> Vec<Row> {
             UNBOUNDED,
         );
     }
+    let symbols: Vec<String> = state_symbols(m).split(", ").map(String::from).collect();
+    super::control_rows::control_rows(&mut rows, &names, |k| symbols[k].clone());
     rows.finish()
 }
 

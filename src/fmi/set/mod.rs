@@ -2,6 +2,7 @@
 //! (any number of muscles), and [`SetSpec`], which names the set a model type is built for.
 
 mod build;
+mod control_rows;
 mod dependencies;
 pub mod layout;
 mod lqr_rows;

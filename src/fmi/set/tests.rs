@@ -107,7 +107,9 @@ fn elbow6_has_its_signals_excitations_and_named_parameters() {
     assert_unique(lqr);
     assert!(lqr.variable_named("BIClong.input_weight").is_some());
     assert!(lqr.variable_named("K[6,20]").is_some());
-    assert_eq!(lqr.outputs.len(), 6);
+    // Six excitations and the integral action's state.
+    assert_eq!(lqr.outputs.len(), 7);
+    assert!(lqr.variable_named("schedule[19].K[6,20]").is_some());
     // Both write as XML, and the tokens differ between the FMUs and from the forearm's.
     assert!(plant.to_xml().contains("BICshort.fiber_velocity"));
     assert!(lqr.to_fmi2_xml().contains("TRImed.excitation"));
