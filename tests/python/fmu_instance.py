@@ -70,20 +70,45 @@ class Instance:
         return self.fmu.fmi3SetFloat64(self.fmu.component, vr, 1, (fmi3Float64 * 1)(value), 1)
 
     def set(self, values: dict) -> None:
-        """Floats with fmi3SetFloat64 / fmi2SetReal, Enumerations (by item name) with
-        fmi3SetInt64 / fmi2SetInteger."""
+        """Floats with fmi3SetFloat64 / fmi2SetReal, Enumerations (by item name) and Int64s
+        with fmi3SetInt64 / fmi2SetInteger, Booleans (Python bools) with fmi3SetBoolean /
+        fmi2SetBoolean."""
         for name, value in values.items():
-            if self.variables[name].type == "Enumeration":
-                item = model_variables.item_value(self.variables[name], value)
-                if self.version == "2.0":
-                    self.fmu.setInteger([self.vr(name)], [item])
-                else:
-                    self.fmu.setInt64([self.vr(name)], [item])
+            variable = self.variables[name]
+            value = model_variables.fmi_value(variable, value)
+            if variable.type == "Boolean":
+                self.fmu.setBoolean([variable.valueReference], [value])
+            elif variable.type == "Enumeration" or variable.type in model_variables.INTEGERS:
+                self.set_integers([variable.valueReference], [value])
             else:
-                self.set_floats([self.vr(name)], [float(value)])
+                self.set_floats([variable.valueReference], [float(value)])
+
+    def set_integers(self, vrs, values) -> None:
+        if self.version == "2.0":
+            self.fmu.setInteger(list(vrs), list(values))
+        else:
+            self.fmu.setInt64(list(vrs), list(values))
+
+    def get_integers(self, vrs) -> list[int]:
+        if self.version == "2.0":
+            return self.fmu.getInteger(list(vrs))
+        return self.fmu.getInt64(list(vrs))
 
     def get(self, names) -> np.ndarray:
-        return np.array(self.get_floats(self.vrs(names)))
+        """The values of ``names``: floats, and Booleans, Int64s and Enumerations as numbers."""
+        names = list(names)
+        if all(self.variables[n].type in model_variables.FLOATS for n in names):
+            return np.array(self.get_floats(self.vrs(names)))
+        return np.array([self.get_one(n) for n in names])
+
+    def get_one(self, name: str):
+        """The value of ``name``: a float, a bool or an int (an Enumeration's item value)."""
+        variable = self.variables[name]
+        if variable.type == "Boolean":
+            return bool(self.fmu.getBoolean([variable.valueReference])[0])
+        if variable.type == "Enumeration" or variable.type in model_variables.INTEGERS:
+            return self.get_integers([variable.valueReference])[0]
+        return self.get_floats([variable.valueReference])[0]
 
     def enter_initialization_mode(self, stop_time: float | None = None) -> None:
         """Initialization Mode at t = 0 (with ``stop_time`` defined if given)."""

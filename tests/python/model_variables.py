@@ -1,4 +1,5 @@
-"""Value references and Enumeration items by name, as the FMU's model description declares them.
+"""Value references and Enumeration items by name, as the FMU's model description declares them;
+the FMI value of a Python value for a variable of any of the FMUs' types.
 
 The Python tests address a variable by its name and an Enumeration value by its item's name;
 the numbers come from the modelDescription.xml that fmpy's ``read_model_description`` parsed:
@@ -39,11 +40,25 @@ def item_of(description, name: str, item: str) -> int:
     return item_value(by_name(description)[name], item)
 
 
+INTEGERS = ("Int64", "Integer")  # FMI 3, FMI 2
+FLOATS = ("Float64", "Real")
+
+
+def fmi_value(variable, value):
+    """``value`` as the FMI value of ``variable``: an Enumeration's item (named) as its value, a
+    Boolean as a Python bool, an Int64 (FMI 2: Integer) as an int, a float as is. A value of
+    another Python type is a TypeError naming the variable: 1 is no Boolean, 2.0 no Int64."""
+    if variable.type == "Enumeration":
+        return item_value(variable, value)
+    if variable.type == "Boolean" and not isinstance(value, bool):
+        raise TypeError(f"{variable.name} = {value!r}: a Boolean takes true or false")
+    if variable.type in INTEGERS and (isinstance(value, bool) or not isinstance(value, int)):
+        raise TypeError(f"{variable.name} = {value!r}: an {variable.type} takes a whole number")
+    return value
+
+
 def numeric(description, values: dict) -> dict:
-    """``values`` (variable name -> value, an Enumeration's value as its item's name) with every
-    item replaced by its value: start values as fmpy's ``simulate_fmu`` takes them."""
+    """``values`` (variable name -> value, an Enumeration's value as its item's name) as FMI
+    values (``fmi_value``): start values as fmpy's ``simulate_fmu`` takes them."""
     variables = by_name(description)
-    return {
-        name: item_value(variables[name], value) if variables[name].type == "Enumeration" else value
-        for name, value in values.items()
-    }
+    return {name: fmi_value(variables[name], value) for name, value in values.items()}

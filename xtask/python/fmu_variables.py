@@ -1,7 +1,8 @@
 """An FMU's variables by name, as its model description declares them.
 
 The fmpy masters of xtask/python (the main job's loop, the figures, the parameter studies,
-the solver table) address variables by name and Enumeration values by item name; the value
+the solver table) address variables by name, Enumeration values by item name, Booleans as
+Python bools and Int64s as ints; the value
 references and the items' values come from the modelDescription.xml that fmpy's
 ``read_model_description`` parsed (``modelVariables`` and each Enumeration's
 ``declaredType``), never from numbers written here
@@ -37,10 +38,20 @@ class Variables:
             raise KeyError(f"{item!r} is no item of {name}: {', '.join(items)}")
         return items[item]
 
+    def value(self, name: str, value):
+        """``value`` as the FMI value of the variable ``name``: an Enumeration's item (named) as
+        its value, a Boolean as a Python bool, an Int64 as an int, a float as is; a value of
+        another Python type is a TypeError naming the variable."""
+        variable = self.variable(name)
+        if variable.type == "Enumeration":
+            return self.item(name, value)
+        if variable.type == "Boolean" and not isinstance(value, bool):
+            raise TypeError(f"{name} = {value!r}: a Boolean takes true or false")
+        if variable.type == "Int64" and (isinstance(value, bool) or not isinstance(value, int)):
+            raise TypeError(f"{name} = {value!r}: an Int64 takes a whole number")
+        return value
+
     def numeric(self, values: dict) -> dict:
-        """``values`` (name -> value, an Enumeration's value as its item's name) with every item
-        replaced by its value, as fmpy's ``simulate_fmu`` takes start values."""
-        return {
-            name: self.item(name, value) if self.variable(name).type == "Enumeration" else value
-            for name, value in values.items()
-        }
+        """``values`` (name -> value, an Enumeration's value as its item's name) as FMI values
+        (``value``), as fmpy's ``simulate_fmu`` takes start values."""
+        return {name: self.value(name, value) for name, value in values.items()}

@@ -26,12 +26,14 @@ from . import metrics
 from .study import Study, StudyError
 
 FLUSH_SECONDS = 5.0
+#: The column type of a parameter by its FMI type (Float64: float64); enumerations by item name.
+COLUMN_TYPES = {"Enumeration": pa.string, "Boolean": pa.bool_, "Int64": pa.int64}
 RESULTS = "results.parquet"
 
 
 def schema(study: Study) -> pa.Schema:
     fields = [pa.field("index", pa.int64()), pa.field("run_id", pa.string())]
-    fields += [pa.field(p.name, pa.string() if p.items else pa.float64()) for p in study.parameters]
+    fields += [pa.field(p.name, COLUMN_TYPES.get(p.type, pa.float64)()) for p in study.parameters]
     fields += [pa.field(c, pa.float64()) for m in study.metrics for c in metrics.columns(m)]
     fields += [pa.field(o.name, pa.float64()) for o in study.outputs]
     fields += [pa.field(n, pa.string()) for n in ("status", "message", "warnings")]

@@ -24,7 +24,7 @@ from .study import Parameter, Study
 class Run:
     index: int
     id: str
-    #: Parameter name -> value (a float, or an item name for an enumeration).
+    #: Parameter name -> value (a float, an item name for an enumeration, a bool or an int).
     values: dict
 
 

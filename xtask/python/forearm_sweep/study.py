@@ -27,6 +27,12 @@ PLOTS = ("gains", "monte_carlo")
 #: Sampling keys of a parameter: those of a grid, those of random sampling.
 GRID_SPECS = ("value", "values", "linspace", "logspace")
 RANDOM_SPECS = ("value", "values", "uniform", "normal", "relative")
+#: The types of settable variables, and for the discrete ones what a value must be.
+TYPES = ("Float64", "Enumeration", "Boolean", "Int64")
+DISCRETE = {
+    "Boolean": (lambda x: isinstance(x, bool), "true or false"),
+    "Int64": (lambda x: isinstance(x, int) and not isinstance(x, bool), "a whole number"),
+}
 #: Plant variables the closed loop sets itself.
 LOOP_SETS = ("u1", "u2", "initialization")
 LOOP_SETS_PREFIX = "initial."
@@ -48,13 +54,16 @@ class Parameter:
     name: str
     #: The FMUs it is set on, with its value reference in each.
     targets: dict[str, int]
-    #: Enumeration items (name -> value); None for a Float64.
+    #: Enumeration items (name -> value); None for another type.
     items: dict[str, int] | None
-    #: The FMU's start value (an item name for an enumeration).
-    nominal: float | str
+    #: The FMU's start value (an item name for an enumeration, a bool for a Boolean, an int
+    #: for an Int64).
+    nominal: float | str | bool | int
     #: How it is sampled: one of GRID_SPECS or RANDOM_SPECS, and its argument.
     spec: str
     argument: object
+    #: Its FMI 3 type: Float64, Enumeration, Boolean or Int64.
+    type: str = "Float64"
 
 
 @dataclass(frozen=True)
@@ -99,7 +108,8 @@ class Study:
             "step": self.step,
             "perturbation": list(self.perturbation),
             "parameters": {
-                p.name: {"targets": dict(p.targets), "items": p.items} for p in self.parameters
+                p.name: {"targets": dict(p.targets), "items": p.items, "type": p.type}
+                for p in self.parameters
             },
             "outputs": [(o.name, o.role, o.vr) for o in self.outputs],
             "metrics": list(self.metrics),
@@ -300,9 +310,16 @@ def _parameter(name, spec, kind, roles, design, method, descriptions, problems) 
         found = {"plant": found["plant"]}
     variable = next(iter(found.values()))
     items = None
+    if variable.type not in TYPES:
+        problems.add(field, f"is a {variable.type}: a study sets {', '.join(TYPES)} variables")
+        return None
     if variable.type == "Enumeration":
         items = {item.name: int(item.value) for item in variable.declaredType.items}
         nominal = next(n for n, v in items.items() if v == int(variable.start))
+    elif variable.type == "Boolean":
+        nominal = variable.start == "true"
+    elif variable.type == "Int64":
+        nominal = int(variable.start)
     else:
         nominal = float(variable.start)
     if not isinstance(spec, dict) or len(spec) != 1:
@@ -313,7 +330,10 @@ def _parameter(name, spec, kind, roles, design, method, descriptions, problems) 
     if key not in allowed:
         problems.add(f"{field}.{key}", f"not a key of method = {method!r}; one of {', '.join(allowed)}")
         return None
-    checked = _spec(f"{field}.{key}", key, argument, items, nominal, problems)
+    if variable.type in DISCRETE:
+        checked = _discrete(f"{field}.{key}", key, argument, variable.type, problems)
+    else:
+        checked = _spec(f"{field}.{key}", key, argument, items, nominal, problems)
     if checked is None:
         return None
     for role, v in found.items():
@@ -325,7 +345,23 @@ def _parameter(name, spec, kind, roles, design, method, descriptions, problems) 
         nominal=nominal,
         spec=key,
         argument=checked,
+        type=variable.type,
     )
+
+
+def _discrete(field, key, argument, type_, problems):
+    """The value or values of a Boolean (TOML true, false) or an Int64 (whole numbers), or
+    None (with a problem) if they are wrong."""
+    values = [argument] if key == "value" else argument
+    takes = DISCRETE[type_]
+    if key not in ("value", "values") or not isinstance(values, list) or not values:
+        problems.add(field, f"{type_} variables take only value or values ({takes[1]})")
+        return None
+    for x in values:
+        if not takes[0](x):
+            problems.add(field, f"{x!r} is not {takes[1]}")
+            return None
+    return values[0] if key == "value" else list(values)
 
 
 def _spec(field, key, argument, items, nominal, problems):
@@ -402,10 +438,11 @@ def _bounds(key, argument, nominal) -> list[float]:
 
 
 def _in_range(field, key, argument, items, nominal, variable, description, problems) -> None:
-    if items is not None:
+    if items is not None or variable.type == "Boolean":
         return
-    low = float(variable.min) if variable.min is not None else -math.inf
-    high = float(variable.max) if variable.max is not None else math.inf
+    number = int if variable.type == "Int64" else float
+    low = number(variable.min) if variable.min is not None else -math.inf
+    high = number(variable.max) if variable.max is not None else math.inf
     for x in _bounds(key, argument, nominal):
         if not low <= x <= high:
             fmu = description.coSimulation.modelIdentifier

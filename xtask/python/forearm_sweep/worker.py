@@ -57,11 +57,17 @@ class Slave:
     def _log(self, environment, status, category, message) -> None:
         self.messages.append((status, message.decode(errors="replace")))
 
-    def set(self, vr: int, value, items: dict | None) -> None:
-        if items is None:
-            self.fmu.setFloat64([vr], [value])
+    def set(self, vr: int, value, parameter: dict) -> None:
+        """Sets ``value`` through the setter of the parameter's type (an Enumeration's by
+        item name)."""
+        if parameter["type"] == "Enumeration":
+            self.fmu.setInt64([vr], [parameter["items"][value]])
+        elif parameter["type"] == "Int64":
+            self.fmu.setInt64([vr], [value])
+        elif parameter["type"] == "Boolean":
+            self.fmu.setBoolean([vr], [value])
         else:
-            self.fmu.setInt64([vr], [items[value]])
+            self.fmu.setFloat64([vr], [value])
 
 
 class FmuPool:
@@ -131,7 +137,7 @@ class FmuPool:
             for name, value in run["values"].items():
                 parameter = plan["parameters"][name]
                 for role, vr in parameter["targets"].items():
-                    slaves[role].set(vr, value, parameter["items"])
+                    slaves[role].set(vr, value, parameter)
             row.update(_simulate(plan, slaves))
             row.update(status="ok", message="")
         except Exception as error:
