@@ -162,6 +162,7 @@ class RawInstance(fmi_raw.RawInstance):
 
     VR = c_uint
     INTEGER = c_int
+    BOOLEAN = c_int  # fmi2Boolean
     BYTE = c_char
     INPUTS_IN_INITIALIZATION_MODE = True
 

@@ -178,6 +178,7 @@ class RawInstance(fmi_raw.RawInstance):
 
     VR = c_uint32
     INTEGER = c_int64
+    BOOLEAN = c_bool
     BYTE = c_uint8
 
     def _instantiate(self, name: str, logging_on: bool):

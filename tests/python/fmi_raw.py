@@ -136,10 +136,12 @@ class RawInstance:
     """
 
     #: What each version's subclass sets: the C types of value references, of the values
-    #: ``get_int64`` and ``set_int64`` pass (the Enumerations), and of a serialized state's
-    #: bytes; whether inputs are set once in initialization mode (FMI 2.0, 4.2.4).
+    #: ``get_int64`` and ``set_int64`` pass (the Enumerations and Int64s), of Booleans, and of
+    #: a serialized state's bytes; whether inputs are set once in initialization mode (FMI
+    #: 2.0, 4.2.4).
     VR: type
     INTEGER: type
+    BOOLEAN: type
     BYTE: type
     INPUTS_IN_INITIALIZATION_MODE = False
 
@@ -200,14 +202,23 @@ class RawInstance:
     def set_int64(self, vrs, values) -> int:
         return self._set("SetInt64", self.INTEGER, vrs, values)
 
+    def get_boolean(self, vrs) -> tuple[int, list]:
+        return self._get("GetBoolean", self.BOOLEAN, vrs)
+
+    def set_boolean(self, vrs, values) -> int:
+        return self._set("SetBoolean", self.BOOLEAN, vrs, values)
+
     def set(self, values: dict) -> int:
-        """Sets variables by name (an Enumeration by item name, through ``set_int64``); the
-        worst status."""
+        """Sets variables by name (an Enumeration by item name and an Int64 through
+        ``set_int64``, a Boolean, a Python bool, through ``set_boolean``); the worst status."""
         worst = OK
         for name, value in values.items():
             v = self.fmu.variables[name]
-            if v.type == "Enumeration":
-                status = self.set_int64([v.valueReference], [model_variables.item_value(v, value)])
+            value = model_variables.fmi_value(v, value)
+            if v.type == "Boolean":
+                status = self.set_boolean([v.valueReference], [value])
+            elif v.type == "Enumeration" or v.type in model_variables.INTEGERS:
+                status = self.set_int64([v.valueReference], [value])
             else:
                 status = self.set_float64([v.valueReference], [float(value)])
             worst = max(worst, status)

@@ -5,7 +5,7 @@ checked-in controller description (modelDescription/forearm_lqr.xml) and need no
 
 1. ``model_variables`` and ``fmu_variables`` pass a bool to a Boolean and an int to an Int64
    (FMI 2: Integer) and refuse a value of another Python type, naming the variable, and
-   ``fmu_instance.Instance`` sets and gets each type through its own functions;
+   ``fmu_instance.Instance`` and the raw instances set each type through its own function;
 2. a study takes ``{ value = true }`` on a Boolean and whole numbers in its range on an Int64,
    keeps their Python types in the runs and the results' columns, and reports anything else
    with its field;
@@ -15,11 +15,15 @@ checked-in controller description (modelDescription/forearm_lqr.xml) and need no
 from __future__ import annotations
 
 import sys
+from ctypes import c_bool, c_double, c_int, c_int64
 
 import pyarrow as pa
 import pytest
 from fmpy import read_model_description
 
+import fmi2_raw
+import fmi_raw
+import fmi3_raw
 import model_variables
 from conftest import REPO_ROOT
 from fmu_instance import Instance
@@ -113,6 +117,28 @@ def test_an_instance_sets_and_gets_each_type_through_its_functions(tmp_path, ver
     getters = [call[0] for call in i.fmu.calls[4:]]
     assert getters == ["getBoolean"] + [integer.replace("set", "get"), real.replace("set", "get")]
     assert i.get_one("integral_action") is True
+
+
+@pytest.mark.parametrize("version", ["3", "2"])
+def test_a_raw_instance_sets_each_type_through_its_function(tmp_path, version):
+    description = typed_lqr(tmp_path, version)
+    raw = fmi3_raw.RawInstance if version == "3" else fmi2_raw.RawInstance
+
+    class Recording(raw):
+        def __init__(self):  # no library: every call is recorded
+            self.fmu = type("Fmu", (), {"variables": model_variables.by_name(description), "name": staticmethod(str)})
+            self.calls = []
+
+        def call(self, function, *args):
+            values = args[2]
+            self.calls.append((function, values._type_, list(values)))
+            return fmi_raw.OK
+
+    i = Recording()
+    i.set({"integral_action": True, "horizon": 4, "r": 0.5})
+    boolean, integer = (c_bool, c_int64) if version == "3" else (c_int, c_int)
+    assert i.calls == [("SetBoolean", boolean, [True] if version == "3" else [1]),
+                       ("SetInt64", integer, [4]), ("SetFloat64", c_double, [0.5])]
 
 
 # --- 2. studies ---------------------------------------------------------------------------------

@@ -40,7 +40,7 @@ ACCESSORS = {
     f"{verb}{kind}"
     for verb in ("get", "set")
     for kind in ("Float64", "Float32", "Int64", "Int32", "Real", "Integer", "Boolean", "String", "Binary", "Clock")
-} | {"get_float64", "set_float64", "get_int64", "set_int64", "get_floats", "set_floats",
+} | {"get_float64", "set_float64", "get_int64", "set_int64", "get_boolean", "set_boolean", "get_floats", "set_floats",
      "getDirectionalDerivative", "getAdjointDerivative"}
 #: Setters whose second argument holds Enumeration values.
 ITEM_SETTERS = {"setInt64", "setInteger", "set_int64"}
