@@ -468,6 +468,10 @@ fn documentation(fmu: &Fmu, standard: Standard) -> String {
                     .collect::<Vec<_>>()
                     .join(", "),
             ),
+            Kind::Boolean { start } => (String::new(), start.to_string(), "false, true".into()),
+            Kind::Int64 { start, min, max } => {
+                (String::new(), start.to_string(), format!("[{min}, {max}]"))
+            }
         };
         let _ = writeln!(
             html,
