@@ -402,24 +402,28 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
     fn step(&mut self, t_end: f64, log: &dyn Log) -> Result<(), StepFailure> {
         let values = &self.designed_for;
         let delay = setting(values, Control::FeedbackDelay);
-        let (command, error, law) = self.command();
-        if integral_weight(values).is_some() {
-            let limits = limits(values);
-            if law.integrates(&command, error, limits) {
-                let bound = law.integral_bound(limits);
-                self.integral = (self.integral + (t_end - self.time) * error).clamp(-bound, bound);
+        let integral = integral_weight(values).is_some();
+        if integral || delay > 0.0 {
+            let (command, error, law) = self.command();
+            if integral {
+                let limits = limits(values);
+                if law.integrates(&command, error, limits) {
+                    let bound = law.integral_bound(limits);
+                    self.integral =
+                        (self.integral + (t_end - self.time) * error).clamp(-bound, bound);
+                }
             }
-        }
-        if let Some(predictor) = &mut self.predictor {
-            predictor.prepare(t_end - self.time);
-        }
-        if delay > 0.0 {
-            let sample = Sample {
-                time: self.time,
-                signals: self.signals(),
-                excitation: command.applied,
-            };
-            self.history.record(sample, delay);
+            if delay > 0.0 {
+                if let Some(predictor) = &mut self.predictor {
+                    predictor.prepare(t_end - self.time);
+                }
+                let sample = Sample {
+                    time: self.time,
+                    signals: self.signals(),
+                    excitation: command.applied,
+                };
+                self.history.record(sample, delay);
+            }
         }
         self.time = t_end;
         self.watch_reference(log);
