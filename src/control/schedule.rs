@@ -315,9 +315,16 @@ mod tests {
 
     #[test]
     fn the_forearm_has_operating_points_from_deep_flexion_to_near_hanging() {
+        // Measured: [−1.0042, 1.7069] rad with the thesis's geometry (the biceps saturates
+        // against the passive flexion stop; past 1.707 rad no activations in [0, 1] hold),
+        // [−0.9446, 1.6915] rad with the consistent one (its full biceps activation holds
+        // −0.945 rad: docs/reproduction.md's erratum).
         let (low, high) = operating_range(&Params::default(), 0.0, 1e-4).unwrap();
-        eprintln!("operating range: [{low}, {high}] rad");
-        assert!(low < -std::f64::consts::FRAC_PI_4 && high > std::f64::consts::FRAC_PI_3);
+        assert!((low + 1.0042).abs() < 1e-3 && (high - 1.7069).abs() < 1e-3, "[{low}, {high}]");
+        let mut p = Params::default();
+        p.options.geometry = crate::geometry::GeometryKind::Consistent;
+        let (low, high) = operating_range(&p, 0.0, 1e-4).unwrap();
+        assert!((low + 0.9446).abs() < 1e-3 && (high - 1.6915).abs() < 1e-3, "[{low}, {high}]");
     }
 
     #[test]
