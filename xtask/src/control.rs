@@ -1,7 +1,8 @@
-//! `cargo xtask closed-loop` and `cargo xtask linearization`: the library's control design,
-//! for the Python tests and anyone who wants the numbers.
+//! `cargo xtask closed-loop`, `cargo xtask linearization` and `cargo xtask delay-margins`: the
+//! library's control design, for the Python tests and anyone who wants the numbers.
 
 use forearm::Params;
+use forearm::control::delay::largest_stable_delay;
 use forearm::control::lqr::{
     ClosedLoop, InputWeights, Limits, Strategy, design, nominal, perturbed,
 };
@@ -116,4 +117,34 @@ pub fn linearization(out: &Path) -> Result<(), String> {
         serde_json::to_string_pretty(&document).expect("serialisable")
     )
     .map_err(|e| format!("{}: {e}", out.display()))
+}
+
+/// The largest stable feedback delay (up to `max_delay`, null if unstable without delay) of
+/// each strategy's linear loop sampled every `step` s, at each input weight r, as JSON.
+pub fn delay_margins(step: f64, r: &[f64], max_delay: f64, out: &Path) -> Result<(), String> {
+    if !(step.is_finite() && step > 0.0) {
+        return Err(format!("--step {step}: must be finite and > 0"));
+    }
+    if !(max_delay.is_finite() && max_delay >= 0.0) {
+        return Err(format!("--max-delay {max_delay}: must be finite and ≥ 0"));
+    }
+    let p = Params::default();
+    let mut rows = Vec::new();
+    for s in Strategy::ALL {
+        for &r in r {
+            let weights = InputWeights {
+                r,
+                ..InputWeights::default()
+            };
+            let d = design::<8, 2>(&p, 0.0, s, weights).map_err(|e| e.to_string())?;
+            rows.push(serde_json::json!({
+                "strategy": s.name(),
+                "r": r,
+                "largest_stable_delay": largest_stable_delay(&d, step, max_delay),
+            }));
+        }
+    }
+    let document = serde_json::json!({ "step": step, "max_delay": max_delay, "margins": rows });
+    let text = serde_json::to_string_pretty(&document).expect("serialisable");
+    std::fs::write(out, text + "\n").map_err(|e| format!("{}: {e}", out.display()))
 }

@@ -113,6 +113,20 @@ enum Task {
         #[arg(long)]
         out: PathBuf,
     },
+    /// The largest stable feedback delay of each strategy's sampled linear loop, as JSON.
+    DelayMargins {
+        /// Communication step h, s.
+        #[arg(long, default_value_t = 1e-3)]
+        step: f64,
+        /// Input weights r (R = r·diag(R1, R2)).
+        #[arg(long, num_args = 1.., default_values_t = [0.001, 0.01, 0.1, 1.0])]
+        r: Vec<f64>,
+        /// Largest delay looked at, s.
+        #[arg(long, default_value_t = 0.5)]
+        max_delay: f64,
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Build the FMUs in release mode and package them under target/fmu/, for FMI 3 and
     /// FMI 2: the forearm's and elbow6's, or with --muscles those of a muscle-set file.
     Fmu {
@@ -208,6 +222,12 @@ fn main() -> ExitCode {
         } => master::run(&strategy, duration, step, fmus.as_deref(), &out),
         Task::Ssp => ssp::write_all().map(|_| ()),
         Task::Linearization { out } => control::linearization(&out),
+        Task::DelayMargins {
+            step,
+            r,
+            max_delay,
+            out,
+        } => control::delay_margins(step, &r, max_delay, &out),
         Task::Fmu { muscles: None } => fmu::package_project(),
         Task::Fmu {
             muscles: Some(file),
