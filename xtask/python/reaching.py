@@ -51,6 +51,8 @@ RECORDED = (
     "triceps.tendon_force",
     "biceps.fiber_length",
     "triceps.fiber_length",
+    "biceps.fiber_velocity",
+    "triceps.fiber_velocity",
     "biceps.tendon_strain",
     "triceps.tendon_strain",
 )
@@ -368,6 +370,32 @@ def table(runs: list[dict], design: Design) -> str:
     return "\n".join(lines)
 
 
+#: The strategies and input-weight scales of the design table (``strategy_table``).
+STRATEGIES = ("joint_position", "muscle_length", "full_state")
+SCALES = (1e-2, 1e-3, 1e-4, 1e-5)
+
+
+def strategy_table(plant_path: str, lqr_path: str, movement: Movement = MOVEMENTS[0]) -> str:
+    """How the design decides the reach: RMS error over the movement and final error of
+    ``movement`` (consistent geometry) under scheduled gains with feedforward, without and
+    with integral action, for every strategy and r of SCALES."""
+    lines = [
+        f"| strategy | r | RMS 0–{MOVE:g} s (°) | final (°) | with integral: RMS, final (°) |",
+        "|---|---|---|---|---|",
+    ]
+    for strategy in STRATEGIES:
+        for r in SCALES:
+            m, i = (
+                metrics(reach(plant_path, lqr_path, movement, v, strategy=strategy, controller={"r": r}))
+                for v in (FEEDFORWARD, INTEGRAL)
+            )
+            lines.append(
+                f"| {strategy} | {r:g} | {m['rms_move']:.3f} | {m['final']:+.4f} "
+                f"| {i['rms_move']:.3f}, {i['final']:+.4f} |"
+            )
+    return "\n".join(lines)
+
+
 def write_csv(columns: dict, path: Path) -> None:
     names = [n for n, c in columns.items() if isinstance(c, np.ndarray)]
     with open(path, "w", newline="") as f:
@@ -410,7 +438,7 @@ def plot(runs: list[dict], title: str, path: Path) -> None:
     axes[-1].set_xlabel("time (s)")
     figure.suptitle(title)
     figure.tight_layout()
-    figure.savefig(path, dpi=110)
+    figure.savefig(path, dpi=90)
     plt.close(figure)
 
 
@@ -441,6 +469,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--figure-dir", type=Path, help="write the reach_*.png plots here")
     parser.add_argument("--geometry-figures", nargs="+", default=["consistent"], choices=GEOMETRIES)
     args = parser.parse_args(argv)
+    print(f"### The design: {movement_label(MOVEMENTS[0])}, scheduled + feedforward\n")
+    print(strategy_table(args.plant_fmu, args.lqr_fmu))
     runs = run_all(args.plant_fmu, args.lqr_fmu)
     for design in DESIGNS:
         print(f"\n### {design.name}\n")
