@@ -117,7 +117,7 @@ HAND_LOAD = 2.0
 
 class Slave:
     """A co-simulation instance of an FMI 3 or FMI 2 FMU, its variables set and read by name;
-    the plant's warnings are kept in ``warnings``."""
+    the messages it logs with status Warning are kept in ``warnings``."""
 
     def __init__(self, path: str, name: str):
         description = read_model_description(path)
@@ -189,8 +189,9 @@ def reach(
     step: float = STEP,
 ) -> dict:
     """The closed loop of ``movement`` under ``variant``: the columns time, reference.angle,
-    reference.velocity, u1, u2 and RECORDED, as arrays, and ``warnings``, the plant's warning
-    messages. ``controller`` adds controller parameters (r, …) to the variant's."""
+    reference.velocity, u1, u2, RECORDED and each muscle's lm/lo (``<muscle>.normalized_fiber_length``)
+    as arrays, and ``warnings``, the warnings both FMUs logged. ``controller`` adds controller
+    parameters (r, …) to the variant's."""
     duration = MOVE + HOLD
     lqr = Slave(lqr_path, "lqr")
     lqr.set({"geometry": geometry, "strategy": strategy, **variant.controller, **(controller or {})})

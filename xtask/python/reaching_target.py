@@ -86,7 +86,9 @@ def shifted_reach(plant_path, lqr_path, movement, tracked, c, shift_y: bool, shi
     lqr.set({"geometry": GEOMETRY, **reaching.FEEDFORWARD.controller})
     lqr.initialize(duration)
     plant = reaching.Slave(plant_path, "plant")
-    plant.set({"geometry": GEOMETRY, "initialization": "equilibrium", "initial.elbow.angle": movement.start})
+    plant.set(
+        {"geometry": GEOMETRY, "initialization": "equilibrium", "initial.elbow.angle": movement.start}
+    )
     plant.initialize(duration)
     y_out, u_in = plant.variables.vrs(reaching.SIGNALS), plant.variables.vrs(reaching.EXCITATIONS)
     angle_out = plant.variables.vrs(["elbow.angle"])

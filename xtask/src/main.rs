@@ -63,6 +63,10 @@ enum Task {
         /// file; runs its plant and LQR FMUs' closed loop (xtask/python/demo_set.py).
         #[arg(long)]
         muscles: Option<String>,
+        /// A reaching movement instead: θ = 0 → −π/4 in 0.5 s under the scheduled controller
+        /// with feedforward, written as reach.csv and reach.png (xtask/python/demo_reach.py).
+        #[arg(long, conflicts_with = "muscles")]
+        reach: bool,
     },
     /// Regenerate the thesis's figures from the library and the FMUs (data in DATA_DIR,
     /// PNGs in FIGURE_DIR) and the tables of docs/reproduction.md.
@@ -182,10 +186,17 @@ fn main() -> ExitCode {
         Task::Demo {
             out_dir,
             muscles: None,
+            reach: false,
         } => demo(&out_dir),
         Task::Demo {
             out_dir,
+            reach: true,
+            ..
+        } => demo_reach(&out_dir),
+        Task::Demo {
+            out_dir,
             muscles: Some(set),
+            ..
         } => demo_set(&set, &out_dir),
         Task::Figures {
             data_dir,
@@ -302,6 +313,12 @@ fn simulate(
 fn demo(out_dir: &Path) -> Result<(), String> {
     let fmus = fmu::package_all()?;
     run_demo("demo.py", &fmus, out_dir)
+}
+
+/// A reaching movement of the forearm through its two packaged FMUs.
+fn demo_reach(out_dir: &Path) -> Result<(), String> {
+    let fmus = fmu::package_all()?;
+    run_demo("demo_reach.py", &fmus, out_dir)
 }
 
 /// The closed loop of a muscle set's FMUs: `set` is a project set's name (its FMUs are
