@@ -293,7 +293,7 @@
     <ScalarVariable name="scheduling" valueReference="545" description="Gain scheduling: the operating point, the holding excitations and the gains follow reference.angle, interpolated (cubic spline) between the designs of schedule.points angles from schedule.min_angle to schedule.max_angle, made at initialization" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="schedule.min_angle" valueReference="546" description="First angle of the schedule's grid (the nominal forearm has operating points over [-1.004, 1.707] rad)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="schedule.min_angle" valueReference="546" description="First angle of the schedule's grid (the nominal forearm has operating points over [-1.004, 1.707] rad, [-0.945, 1.691] rad with geometry = consistent)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Angle" min="-3.141592653589793" max="3.141592653589793" start="-0.85"/>
     </ScalarVariable>
     <ScalarVariable name="schedule.max_angle" valueReference="547" description="Last angle of the schedule's grid" causality="parameter" variability="fixed" initial="exact">

@@ -1,8 +1,10 @@
 //! Gain scheduling (the thesis's future work 9.1): designs on a grid of angles, each entry
 //! of the law (xn, un, K, Kξ) interpolated between them by a cubic spline, so that the
-//! gains are twice continuously differentiable in the reference angle.
+//! gains are twice continuously differentiable in the reference angle; the operating point
+//! itself through a finer grid of its own.
 
 use super::law::Law;
+use super::linearize::state_vector;
 use super::lqr::{DesignError, InputWeights, Strategy, design_with};
 use crate::operating_point::operating_point;
 use crate::params::Params;
@@ -14,8 +16,51 @@ pub struct Schedule<const N: usize, const M: usize> {
     pub angles: Vec<f64>,
     /// The law of each grid angle.
     pub laws: Vec<Law<N, M>>,
-    /// The spline's second derivatives at each grid angle, entry by entry of [`flatten`].
+    /// Every entry of the laws ([`flatten`]) through the grid.
+    gains: Spline,
+    /// The operating state and excitation through a grid [`REFINEMENT`] times finer: they
+    /// steepen towards the flexion stop, and an operating point is cheap beside a design.
+    operating: Spline,
+}
+
+/// How many times finer the operating point's grid is than the designs'.
+pub const REFINEMENT: usize = 8;
+
+/// A cubic spline of vectors over an evenly spaced grid.
+#[derive(Debug, Clone, PartialEq)]
+struct Spline {
+    start: f64,
+    step: f64,
+    values: Vec<Vec<f64>>,
     curvature: Vec<Vec<f64>>,
+}
+
+impl Spline {
+    fn new(start: f64, step: f64, values: Vec<Vec<f64>>) -> Self {
+        Self {
+            curvature: curvature(&values, step),
+            start,
+            step,
+            values,
+        }
+    }
+
+    /// The spline at `x`, inside the grid.
+    fn at(&self, x: f64) -> Vec<f64> {
+        let (n, h) = (self.values.len(), self.step);
+        let j = (((x - self.start) / h).floor().max(0.0) as usize).min(n - 2);
+        let b = ((x - (self.start + h * j as f64)) / h).clamp(0.0, 1.0);
+        let a = 1.0 - b;
+        let (y0, y1) = (&self.values[j], &self.values[j + 1]);
+        let (m0, m1) = (&self.curvature[j], &self.curvature[j + 1]);
+        (0..y0.len())
+            .map(|e| {
+                a * y0[e]
+                    + b * y1[e]
+                    + ((a * a * a - a) * m0[e] + (b * b * b - b) * m1[e]) * h * h / 6.0
+            })
+            .collect()
+    }
 }
 
 /// The controller FMU's default grid: 43 angles 0.05 rad apart over [−0.85, 1.25] rad,
@@ -113,10 +158,26 @@ impl<const N: usize, const M: usize> Schedule<N, M> {
                     .map_err(|error| ScheduleError::Design { angle, error })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let values: Vec<Vec<f64>> = laws.iter().map(flatten).collect();
         let h = angles[1] - angles[0];
+        let fine = Grid {
+            points: (grid.points - 1) * REFINEMENT + 1,
+            ..grid
+        };
+        let operating = fine
+            .angles()
+            .iter()
+            .map(|&angle| {
+                let op = operating_point(p, angle).map_err(|e| ScheduleError::Design {
+                    angle,
+                    error: e.into(),
+                })?;
+                let x: [f64; N] = state_vector(&op.state);
+                Ok([&x[..], &op.excitation[..]].concat())
+            })
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
-            curvature: curvature(&values, h),
+            gains: Spline::new(angles[0], h, laws.iter().map(flatten).collect()),
+            operating: Spline::new(angles[0], h / REFINEMENT as f64, operating),
             angles,
             laws,
         })
@@ -138,18 +199,11 @@ impl<const N: usize, const M: usize> Schedule<N, M> {
                 return self.laws[k].clone();
             }
         }
-        let b = ((angle - self.angles[j]) / h).clamp(0.0, 1.0);
-        let a = 1.0 - b;
-        let (y0, y1) = (flatten(&self.laws[j]), flatten(&self.laws[j + 1]));
-        let (m0, m1) = (&self.curvature[j], &self.curvature[j + 1]);
-        let values: Vec<f64> = (0..y0.len())
-            .map(|e| {
-                a * y0[e]
-                    + b * y1[e]
-                    + ((a * a * a - a) * m0[e] + (b * b * b - b) * m1[e]) * h * h / 6.0
-            })
-            .collect();
-        unflatten(&values)
+        let mut law: Law<N, M> = unflatten(&self.gains.at(angle));
+        let operating = self.operating.at(angle);
+        law.x_op = std::array::from_fn(|k| operating[k]);
+        law.u_op = std::array::from_fn(|i| operating[N + i]);
+        law
     }
 }
 
@@ -258,8 +312,9 @@ mod tests {
         }
         // Half-way between grid points, against a design made there, relative to the
         // largest entry (the biceps tendon force): the operating point steepens towards the
-        // passive flexion stop, so the error grows from 1e-8 near θ = 0 to 6.7e-3 at
-        // −0.775 rad and 1.8e-2 in the grid's first interval (measured).
+        // passive flexion stop, so the error grows from 1e-9 near θ = 0 to 1.1e-4 in the
+        // grid's first interval (measured; 1.8e-2 there with the operating point on the
+        // designs' grid, before REFINEMENT).
         let h = s.angles[1] - s.angles[0];
         for (j, pair) in s.angles.windows(2).enumerate() {
             let angle = 0.5 * (pair[0] + pair[1]);
@@ -280,10 +335,10 @@ mod tests {
                 .zip(&b)
                 .map(|(x, y)| (x - y).abs() / scale)
                 .fold(0.0, f64::max);
-            let bound = match angle {
-                a if (-0.5..=1.0).contains(&a) => 1e-5,
-                a if a < -0.8 => 2.5e-2,
-                _ => 1e-2,
+            let bound = if (-0.5..=1.0).contains(&angle) {
+                2e-7
+            } else {
+                2e-4
             };
             assert!(worst < bound, "{angle} (interval {j}, h = {h}): {worst:e}");
         }
@@ -320,11 +375,17 @@ mod tests {
         // [−0.9446, 1.6915] rad with the consistent one (its full biceps activation holds
         // −0.945 rad: docs/reproduction.md's erratum).
         let (low, high) = operating_range(&Params::default(), 0.0, 1e-4).unwrap();
-        assert!((low + 1.0042).abs() < 1e-3 && (high - 1.7069).abs() < 1e-3, "[{low}, {high}]");
+        assert!(
+            (low + 1.0042).abs() < 1e-3 && (high - 1.7069).abs() < 1e-3,
+            "[{low}, {high}]"
+        );
         let mut p = Params::default();
         p.options.geometry = crate::geometry::GeometryKind::Consistent;
         let (low, high) = operating_range(&p, 0.0, 1e-4).unwrap();
-        assert!((low + 0.9446).abs() < 1e-3 && (high - 1.6915).abs() < 1e-3, "[{low}, {high}]");
+        assert!(
+            (low + 0.9446).abs() < 1e-3 && (high - 1.6915).abs() < 1e-3,
+            "[{low}, {high}]"
+        );
     }
 
     #[test]

@@ -84,7 +84,7 @@ pub fn control_rows(rows: &mut Rows, names: &[&str], state: impl Fn(usize) -> St
         c(Control::ScheduleMin),
         "schedule.min_angle",
         "First angle of the schedule's grid (the nominal forearm has operating points over \
-         [-1.004, 1.707] rad)",
+         [-1.004, 1.707] rad, [-0.945, 1.691] rad with geometry = consistent)",
         &q::ANGLE,
         DEFAULT_GRID.min,
         (-PI, PI),
