@@ -240,7 +240,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="integral_weight" valueReference="544" description="Weight of ξ in the LQI cost relative to the strategy's weight of θ: Q_ξ = integral_weight·Q(1,1)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="IntegralWeight" min="0.0" max="1000000.0" start="10.0"/>
+      <Real declaredType="IntegralWeight" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="scheduling" valueReference="545" description="Gain scheduling: the operating point, the holding excitations and the gains follow reference.angle, interpolated (cubic spline) between the designs of schedule.points angles from schedule.min_angle to schedule.max_angle, made at initialization" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>

@@ -75,16 +75,6 @@ impl<const N: usize, const M: usize> Law<N, M> {
             push != 0.0 && !((u >= limits.max && push > 0.0) || (u <= limits.min && push < 0.0))
         })
     }
-
-    /// The bound of |ξ|: the integral alone may move no excitation over more than the whole
-    /// range [u_min, u_max].
-    pub fn integral_bound(&self, limits: Limits) -> f64 {
-        let largest = self
-            .integral_gain
-            .iter()
-            .fold(0.0_f64, |m, k| m.max(k.abs()));
-        (limits.max - limits.min) / largest
-    }
 }
 
 #[cfg(test)]
@@ -147,6 +137,5 @@ mod tests {
         assert!(!law.integrates(&both(1.3, -0.2), 0.1, limits));
         // The other way the same saturations release it.
         assert!(law.integrates(&both(1.3, -0.2), -0.1, limits));
-        assert!(law.integral_bound(limits) > 0.0);
     }
 }

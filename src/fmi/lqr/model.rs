@@ -407,10 +407,12 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
             let (command, error, law) = self.command();
             if integral {
                 let limits = limits(values);
+                // No bound on ξ beyond that: at a loaded arm's equilibrium the state
+                // feedback pulls against it, and ξ must outgrow any range the excitations
+                // alone would suggest (the Monte Carlo of docs/sweeps.md found 18 arms held
+                // off by such a bound).
                 if law.integrates(&command, error, limits) {
-                    let bound = law.integral_bound(limits);
-                    self.integral =
-                        (self.integral + (t_end - self.time) * error).clamp(-bound, bound);
+                    self.integral += (t_end - self.time) * error;
                 }
             }
             if delay > 0.0 {

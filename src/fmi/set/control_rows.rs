@@ -7,9 +7,9 @@ use crate::fmi::rows::{Control, ScheduleEntry, Source, Stored};
 use crate::fmi::units as q;
 use std::f64::consts::PI;
 
-/// The relative integral weight's start (1/s²), chosen by the Monte Carlo study of
-/// docs/control.md.
-pub const INTEGRAL_WEIGHT: f64 = 10.0;
+/// The relative integral weight's start (1/s²): the smallest that brings the Monte Carlo's
+/// arms with an unknown 5 kg load within 0.1° by 3 s (95th percentile; docs/sweeps.md).
+pub const INTEGRAL_WEIGHT: f64 = 1000.0;
 /// The largest feedback delay offered (s): the long-latency responses' 50–100 ms and more.
 pub const MAX_DELAY: f64 = 0.2;
 
