@@ -29,6 +29,7 @@ pub mod seconds;
 pub mod sensors;
 pub mod tendon;
 pub mod thesis;
+pub mod trajectory;
 
 #[cfg(test)]
 mod test_support;
