@@ -16,6 +16,7 @@ pub mod instance;
 pub mod lqr;
 pub mod parameters;
 pub mod plant;
+pub mod reference;
 pub mod rows;
 pub mod set;
 pub mod store;

@@ -6,7 +6,8 @@ session). ``rust_run`` runs ``cargo xtask simulate`` from the repository root
 session. ``plant_fmu`` runs ``cargo xtask fmu`` once per session and returns the
 path of ``target/fmu/forearm_plant.fmu``; ``lqr_fmu`` the controller's
 ``target/fmu/forearm_lqr.fmu`` of the same run; ``plant_fmu2`` and ``lqr_fmu2`` their FMI 2.0
-packages ``forearm_plant_fmi2.fmu`` and ``forearm_lqr_fmi2.fmu``; ``raw_fmus`` both FMI 3
+packages ``forearm_plant_fmi2.fmu`` and ``forearm_lqr_fmi2.fmu``; ``reference_fmus`` the
+reference FMU's two packages by fmiVersion; ``raw_fmus`` both FMI 3
 FMUs, extracted once with their libraries bound through ctypes (``fmi3_raw.Fmu``),
 ``raw_fmus2`` the FMI 2 ones (``fmi2_raw.Fmu``) and ``raw_by_version`` both sets by
 fmiVersion ("3.0", "2.0"). ``rust_closed_loop`` runs ``cargo
@@ -138,6 +139,16 @@ def plant_fmu2(plant_fmu) -> Path:
 def lqr_fmu2(plant_fmu) -> Path:
     """Path of the controller's FMI 2.0 package, written by the same run as ``plant_fmu``."""
     return _packaged(plant_fmu, "forearm_lqr_fmi2.fmu")
+
+
+@pytest.fixture(scope="session")
+def reference_fmus(plant_fmu) -> dict[str, Path]:
+    """The reference FMU's packages by fmiVersion ("3.0", "2.0"), from the same run as
+    ``plant_fmu``."""
+    return {
+        "3.0": _packaged(plant_fmu, "forearm_reference.fmu"),
+        "2.0": _packaged(plant_fmu, "forearm_reference_fmi2.fmu"),
+    }
 
 
 @pytest.fixture(scope="session")

@@ -1,4 +1,4 @@
-"""Every variable of both FMUs, in both FMI versions, says what it is and in which unit."""
+"""Every variable of the FMUs, in both FMI versions, says what it is and in which unit."""
 
 from __future__ import annotations
 
@@ -12,6 +12,8 @@ import pytest
 
 DESCRIPTIONS = Path(__file__).resolve().parents[2] / "modelDescription"
 FILES = ["forearm_plant.xml", "forearm_lqr.xml", "forearm_plant_fmi2.xml", "forearm_lqr_fmi2.xml"]
+#: The reference FMU's: time, three outputs, four parameters.
+REFERENCE_FILES = ["forearm_reference.xml", "forearm_reference_fmi2.xml"]
 
 
 def variables(root: ET.Element):
@@ -35,11 +37,12 @@ def variables(root: ET.Element):
             yield v.get("name"), v.get("description"), unit, v.tag == "Float64"
 
 
-@pytest.mark.parametrize("file", FILES)
+@pytest.mark.parametrize("file", FILES + REFERENCE_FILES)
 def test_every_variable_has_a_description_and_every_real_a_unit(file):
     root = ET.parse(DESCRIPTIONS / file).getroot()
     found = list(variables(root))
-    assert len(found) > 50, f"{file}: {len(found)} variables read"
+    expected = 8 if file in REFERENCE_FILES else 51
+    assert len(found) >= expected, f"{file}: {len(found)} variables read"
     missing = [name for name, description, _, _ in found if not (description or "").strip()]
     assert not missing, f"{file}: no description: {missing}"
     no_unit = [name for name, _, unit, real in found if real and not unit]
@@ -62,16 +65,16 @@ def test_the_controller_design_carries_the_units_of_the_states(file):
     assert units["u_op[1]"] == units["u_op[2]"] == "1"
 
 
-def test_packages_carry_the_commit_date_as_generation_date(plant_fmu, plant_fmu2, lqr_fmu, lqr_fmu2):
+def test_packages_carry_the_commit_date_as_generation_date(plant_fmu, plant_fmu2, lqr_fmu, lqr_fmu2, reference_fmus):
     committed = subprocess.run(
         ["git", "log", "-1", "--format=%ct"], capture_output=True, text=True, check=True,
         cwd=DESCRIPTIONS.parent,
     ).stdout.strip()
     expected = datetime.fromtimestamp(int(committed), timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    for fmu in [plant_fmu, plant_fmu2, lqr_fmu, lqr_fmu2]:
+    for fmu in [plant_fmu, plant_fmu2, lqr_fmu, lqr_fmu2, *reference_fmus.values()]:
         with zipfile.ZipFile(fmu) as archive:
             root = ET.fromstring(archive.read("modelDescription.xml"))
         assert root.get("generationDateAndTime") == expected, fmu
     # The checked-in descriptions leave it out: they would change at every commit.
-    for file in FILES:
+    for file in FILES + REFERENCE_FILES:
         assert ET.parse(DESCRIPTIONS / file).getroot().get("generationDateAndTime") is None

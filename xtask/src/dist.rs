@@ -116,12 +116,19 @@ pub fn run() -> Result<(), String> {
     for target in &TARGETS {
         zig.build(
             target,
-            &["-p", "forearm-plant-fmu", "-p", "forearm-lqr-fmu"],
+            &[
+                "-p",
+                "forearm-plant-fmu",
+                "-p",
+                "forearm-lqr-fmu",
+                "-p",
+                "forearm-reference-fmu",
+            ],
             "dist",
         )?;
     }
     let out_dir = dist_dir();
-    for fmu in fmu::fmus() {
+    for fmu in fmu::forearm_fmus() {
         let identifier = fmu.description.model_identifier;
         let mut libraries = vec![];
         for target in &TARGETS {
@@ -506,7 +513,7 @@ mod tests {
     fn every_platform_library_is_small_and_exports_only_the_fmi_functions() {
         let expected = standard_functions();
         assert_eq!(expected.len(), 75 + 44, "FMI 3.0 and 2.0 functions");
-        for fmu in fmu::fmus() {
+        for fmu in fmu::forearm_fmus() {
             let identifier = fmu.description.model_identifier;
             for (suffix, standard) in [("", Standard::Fmi3), ("_fmi2", Standard::Fmi2)] {
                 let path = dist_dir().join(format!("{identifier}{suffix}.fmu"));

@@ -45,6 +45,24 @@ pub fn fmus() -> [Fmu; 2] {
     ]
 }
 
+/// The reference source of movements, whose outputs drive the controller's `reference.*`
+/// inputs in the SSP's reaching loop.
+pub fn reference_fmu() -> Fmu {
+    Fmu {
+        package: "forearm-reference-fmu",
+        library: "forearm_reference",
+        description: &forearm::fmi::reference::DESCRIPTION,
+        documentation: include_str!("../doc/reference.html"),
+        checked_in: true,
+    }
+}
+
+/// Every FMU of the thesis's forearm: the closed loop's two and the reference.
+pub fn forearm_fmus() -> [Fmu; 3] {
+    let [plant, lqr] = fmus();
+    [plant, lqr, reference_fmu()]
+}
+
 /// The project's other muscle sets' FMUs (elbow6), plant first, each set's pair in turn.
 pub fn set_fmus() -> Vec<Fmu> {
     set_pair(
@@ -125,7 +143,7 @@ pub fn model_description_path(fmu: &Fmu, standard: Standard) -> PathBuf {
 /// `cargo xtask model-descriptions`: write the model descriptions from the tables.
 pub fn write_model_descriptions() -> Result<(), String> {
     write_compiled_sets()?;
-    for fmu in fmus().into_iter().chain(set_fmus()) {
+    for fmu in forearm_fmus().into_iter().chain(set_fmus()) {
         for standard in Standard::ALL {
             let path = model_description_path(&fmu, standard);
             fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
@@ -198,9 +216,15 @@ pub fn package_all() -> Result<Vec<PathBuf>, String> {
     build_and_package(&fmus(), &[])
 }
 
+/// [`package_all`] and the reference FMU (`forearm_reference.fmu`, …), in one build;
+/// returns the FMI 3 packages' paths: plant, controller, reference.
+pub fn package_forearm() -> Result<Vec<PathBuf>, String> {
+    build_and_package(&forearm_fmus(), &[])
+}
+
 /// `cargo xtask fmu`: the forearm's FMUs and those of the project's other sets.
 pub fn package_project() -> Result<(), String> {
-    package_all()?;
+    package_forearm()?;
     build_and_package(&set_fmus(), &[]).map(|_| ())
 }
 
