@@ -1,7 +1,9 @@
 """The closed loop as SSP (`cargo xtask ssp`): the FMI 2.0 package in fmpy's SSP simulator,
-the FMI 3 package turned into one closed-loop FMU by fmu-manipulation-toolbox's container.
+the FMI 3 package turned into one closed-loop FMU by fmu-manipulation-toolbox's container;
+both for the perturbed start (forearm_loop) and for the reach driven by the reference FMU
+(forearm_reach).
 
-Masters schedule a loop differently, so each is compared twice: bit for bit with a Python
+Masters schedule a loop differently, so the perturbed loop is compared twice: bit for bit with a Python
 master that schedules as it does, and within a bound with the main job's loop
 (xtask/python/demo.py), which reads the plant at t, feeds the controller, and steps the plant
 with the u of that same t.
@@ -9,6 +11,7 @@ with the u of that same t.
 
 from __future__ import annotations
 
+import math
 import shutil
 import sys
 from pathlib import Path
@@ -41,16 +44,27 @@ SIGNALS = [f"y{k}" for k in range(1, 9)]
 
 
 @pytest.fixture(scope="module")
-def packages(plant_fmu, lqr_fmu):
-    """(FMI 2 SSP, FMI 3 SSP, the SSP's parameter set as {component.variable: (type, value)})."""
+def ssp_dir(plant_fmu, lqr_fmu) -> Path:
+    """target/fmu after `cargo xtask ssp` (once per module)."""
     _run_cargo(["cargo", "xtask", "ssp"])
-    fmu_dir = REPO_ROOT / "target" / "fmu"
-    ssp2, ssp3 = fmu_dir / "forearm_loop.ssp", fmu_dir / "forearm_loop_fmi3.ssp"
+    return REPO_ROOT / "target" / "fmu"
+
+
+def read_system(ssp_dir: Path, system: str):
+    """(FMI 2 SSP, FMI 3 SSP, the SSP's parameter set as fmpy reads it, and as
+    {component.variable: (type, value)}) of `system`."""
+    ssp2, ssp3 = ssp_dir / f"{system}.ssp", ssp_dir / f"{system}_fmi3.ssp"
     ssd = read_ssd(str(ssp2))  # validates SystemStructure.ssd against the SSP 1.0 schema
     (binding,) = ssd.system.parameterBindings
     (parameter_set,) = binding.parameterValues
     parameters = {p.name: (p.type, p.value) for p in parameter_set.parameters}
     return ssp2, ssp3, parameter_set, parameters
+
+
+@pytest.fixture(scope="module")
+def packages(ssp_dir):
+    """The closed loop from the perturbed start: read_system of forearm_loop."""
+    return read_system(ssp_dir, "forearm_loop")
 
 
 @pytest.fixture(scope="module")
@@ -142,23 +156,31 @@ def test_the_fmi2_package_runs_in_fmpys_ssp_simulator(packages, plant_fmu, lqr_f
     assert difference[-1] < 1e-5, f"|Δθ(3 s)| = {difference[-1]:.2e} rad"
 
 
-def test_the_fmi3_package_becomes_one_closed_loop_fmu(packages, tmp_path, main_job_loop):
-    """fmu-manipulation-toolbox builds an FMI 3 container FMU from forearm_loop_fmi3.ssp (its
-    connections). Its SSP reader does not apply ParameterBindings, so the SSP's parameter set
-    goes in as the container's start values. fmpy simulates the container: it starts at the
-    perturbed state and returns to the operating point; its internal schedule differs from
-    the main job's by at most 4.1e-4 rad in the angle (measured), bound 1e-3."""
+def container_fmu(ssp3: Path, parameters: dict, tmp_path: Path) -> Path:
+    """The FMI 3 container FMU fmu-manipulation-toolbox builds from `ssp3` (its connections),
+    with the SSP's parameter set as the container's start values (its SSP reader does not
+    apply ParameterBindings)."""
     from fmu_manipulation_toolbox.assembly import Assembly
 
-    _, ssp3, _, parameters = packages
     shutil.copy(ssp3, tmp_path / ssp3.name)
     assembly = Assembly(ssp3.name, default_step_size=STEP, fmu_directory=tmp_path)
     for key, (_, value) in parameters.items():
         component, port = key.split(".", 1)
         assembly.root.add_start_value(f"forearm_{component}.fmu", port, value)
     assembly.make_fmu(fmi_version=3)
-    container = tmp_path / "forearm_loop_fmi3.fmu"
+    container = tmp_path / ssp3.with_suffix(".fmu").name
     assert read_model_description(str(container)).fmiVersion == "3.0"
+    return container
+
+
+def test_the_fmi3_package_becomes_one_closed_loop_fmu(packages, tmp_path, main_job_loop):
+    """fmu-manipulation-toolbox builds an FMI 3 container FMU from forearm_loop_fmi3.ssp (its
+    connections). Its SSP reader does not apply ParameterBindings, so the SSP's parameter set
+    goes in as the container's start values. fmpy simulates the container: it starts at the
+    perturbed state and returns to the operating point; its internal schedule differs from
+    the main job's by at most 4.1e-4 rad in the angle (measured), bound 1e-3."""
+    _, ssp3, _, parameters = packages
+    container = container_fmu(ssp3, parameters, tmp_path)
     result = simulate_fmu(str(container), stop_time=STOP, output_interval=STEP)
     angle = np.asarray(main_job_loop["elbow.angle"])
     assert len(result) == len(angle)
@@ -166,3 +188,78 @@ def test_the_fmi3_package_becomes_one_closed_loop_fmu(packages, tmp_path, main_j
     difference = np.abs(result["elbow.angle"] - angle)
     assert difference.max() < 1e-3, f"max |Δθ| = {difference.max():.2e} rad"
     assert abs(result["elbow.angle"][-1]) < 1e-5
+
+
+REACH_STOP = 2.0
+REACH_TARGET = -math.pi / 4
+#: The bound of the issue's reach at 2 s: within 1° of the target.
+REACH_TOLERANCE = math.radians(1.0)
+
+
+@pytest.fixture(scope="module")
+def reach(ssp_dir):
+    """The reaching movement: read_system of forearm_reach."""
+    return read_system(ssp_dir, "forearm_reach")
+
+
+def minimum_jerk_angle(t: np.ndarray, start: float, target: float, duration: float) -> np.ndarray:
+    """Flash & Hogan's minimum-jerk angle from rest at `start` at t = 0 to `target`."""
+    s = np.clip(t / duration, 0.0, 1.0)
+    return start + (target - start) * s**3 * (10 - 15 * s + 6 * s**2)
+
+
+def test_the_reach_parameter_set_schedules_the_controller_on_the_consistent_geometry(
+    reach, plant_fmu, lqr_fmu
+):
+    """The reach's parameters by the FMUs' own item names: the controller schedules its gains
+    (an SSV Boolean), plant and controller use the consistent geometry, the plant starts at
+    rest at its operating point θ = 0, the reference reaches −π/4 in 0.5 s."""
+    _, _, _, parameters = reach
+    plant, lqr = (read_model_description(str(p)) for p in (plant_fmu, lqr_fmu))
+    consistent = str(model_variables.item_of(plant, "geometry", "consistent"))
+    assert parameters["plant.geometry"] == parameters["lqr.geometry"] == ("Integer", consistent)
+    assert parameters["lqr.scheduling"] == ("Boolean", "true")
+    assert parameters["lqr.strategy"] == ("Integer", str(model_variables.item_of(lqr, "strategy", "full_state")))
+    assert parameters["plant.initialization"] == (
+        "Integer", str(model_variables.item_of(plant, "initialization", "equilibrium"))
+    )
+    assert float(parameters["plant.initial.elbow.angle"][1]) == 0.0
+    assert float(parameters["reference.target_angle"][1]) == REACH_TARGET
+    assert float(parameters["reference.duration"][1]) == 0.5
+
+
+@pytest.fixture(scope="module")
+def reach_fmi2(reach):
+    """simulate_ssp of the FMI 2.0 reach, 1 ms steps to 2 s."""
+    ssp2, _, parameter_set, _ = reach
+    return simulate_ssp(str(ssp2), stop_time=REACH_STOP, step_size=STEP, parameter_set=parameter_set)
+
+
+def test_the_fmi2_reach_runs_in_fmpys_ssp_simulator(reach_fmi2):
+    """The reference FMU's angle reaches the controller (the exposed reference.angle is the
+    minimum-jerk formula one step on: row k holds the outputs after the step from t_k), and
+    the arm follows it to within 1° of −π/4 at 2 s (measured 0.11°; it lags the reference by
+    up to 9.7°, 6.6° RMS over the movement: this plain scheduled design is no answer to the
+    issue's tracking targets, only the system that carries them)."""
+    t = reach_fmi2["time"]
+    np.testing.assert_allclose(
+        reach_fmi2["reference.angle"], minimum_jerk_angle(t + STEP, 0.0, REACH_TARGET, 0.5), rtol=0, atol=1e-12
+    )
+    final = reach_fmi2["elbow.angle"][-1]
+    assert abs(final - REACH_TARGET) < REACH_TOLERANCE, f"θ(2 s) = {final} rad"
+
+
+def test_the_fmi3_reach_becomes_one_closed_loop_fmu(reach, reach_fmi2, tmp_path):
+    """The FMI 3 reach as fmu-manipulation-toolbox's container (its Boolean start value
+    included), simulated by fmpy: within 1° of −π/4 at 2 s. Its schedule differs from
+    simulate_ssp's (which starts from zero connectors): the angles differ by at most 2.9e-4
+    rad (measured), bound 1e-3."""
+    _, ssp3, _, parameters = reach
+    container = container_fmu(ssp3, parameters, tmp_path)
+    result = simulate_fmu(str(container), stop_time=REACH_STOP, output_interval=STEP)
+    final = result["elbow.angle"][-1]
+    assert abs(final - REACH_TARGET) < REACH_TOLERANCE, f"θ(2 s) = {final} rad"
+    # Row k of the SSP run is the container's row k + 1 (as for the loop above).
+    angle = result["elbow.angle"][1:]
+    difference = np.abs(reach_fmi2["elbow.angle"][: len(angle)] - angle)
+    assert difference.max() < 1e-3, f"max |Δθ| = {difference.max():.2e} rad"

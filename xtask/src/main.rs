@@ -106,7 +106,8 @@ enum Task {
         out: PathBuf,
     },
     /// Package the closed loop as SSP: target/fmu/forearm_loop.ssp (FMI 2.0 FMUs) and
-    /// forearm_loop_fmi3.ssp (FMI 3), with the connections and the perturbed start.
+    /// forearm_loop_fmi3.ssp (FMI 3), with the connections and the perturbed start, and
+    /// forearm_reach.ssp, forearm_reach_fmi3.ssp: the reach driven by forearm_reference.
     Ssp,
     /// A, B, C, the operating point and K of each strategy, as JSON.
     Linearization {
