@@ -105,3 +105,23 @@ def test_a_zero_duration_fails_initialisation_naming_it(new_reference, version):
     with pytest.raises(FMICallException):
         reference.fmu.exitInitializationMode()
     assert reference.logged("duration = 0 s: a movement needs a positive duration"), reference.messages
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_a_saved_state_brings_back_the_time_and_the_movement(new_reference, version):
+    """The FMU state (in memory and serialized) holds the communication point and the
+    movement: restored, the outputs are those of the time it was saved at."""
+    reference = new_reference(version)
+    reference.initialize(MOVEMENT)
+    reference.fmu.doStep(0.0, 0.5)
+    saved = reference.get(OUTPUTS)
+    state = reference.fmu.getFMUState()
+    blob = reference.fmu.serializeFMUState(state)
+    reference.fmu.doStep(0.5, 0.2)
+    assert not np.array_equal(reference.get(OUTPUTS), saved)
+    reference.fmu.setFMUState(state)
+    np.testing.assert_array_equal(reference.get(OUTPUTS), saved)
+    reference.fmu.doStep(0.5, 0.2)
+    reference.fmu.setFMUState(reference.fmu.deserializeFMUState(blob))
+    np.testing.assert_array_equal(reference.get(OUTPUTS), saved)
+    np.testing.assert_allclose(saved, minimum_jerk(np.array(0.5), *MOVEMENT.values()), rtol=1e-14)
