@@ -192,8 +192,10 @@ def test_the_fmi3_package_becomes_one_closed_loop_fmu(packages, tmp_path, main_j
 
 REACH_STOP = 2.0
 REACH_TARGET = -math.pi / 4
-#: The bound of the issue's reach at 2 s: within 1° of the target.
+#: The reach must end within 1° of the target at 2 s.
 REACH_TOLERANCE = math.radians(1.0)
+#: Issue 16's targets for the scheduled design: RMS error over the movement, error at 2 s.
+RMS_TARGET, FINAL_TARGET = math.radians(1.0), math.radians(0.05)
 
 
 @pytest.fixture(scope="module")
@@ -211,15 +213,18 @@ def minimum_jerk_angle(t: np.ndarray, start: float, target: float, duration: flo
 def test_the_reach_parameter_set_schedules_the_controller_on_the_consistent_geometry(
     reach, plant_fmu, lqr_fmu
 ):
-    """The reach's parameters by the FMUs' own item names: the controller schedules its gains
-    (an SSV Boolean), plant and controller use the consistent geometry, the plant starts at
-    rest at its operating point θ = 0, the reference reaches −π/4 in 0.5 s."""
+    """The reach's parameters by the FMUs' own item names: the controller (joint-position
+    weight, r = 1e-5) schedules its gains and feeds forward the holding excitations (SSV
+    Booleans), plant and controller use the consistent geometry, the plant starts at rest at
+    its operating point θ = 0, the reference reaches −π/4 in 0.5 s."""
     _, _, _, parameters = reach
     plant, lqr = (read_model_description(str(p)) for p in (plant_fmu, lqr_fmu))
     consistent = str(model_variables.item_of(plant, "geometry", "consistent"))
     assert parameters["plant.geometry"] == parameters["lqr.geometry"] == ("Integer", consistent)
-    assert parameters["lqr.scheduling"] == ("Boolean", "true")
-    assert parameters["lqr.strategy"] == ("Integer", str(model_variables.item_of(lqr, "strategy", "full_state")))
+    assert parameters["lqr.scheduling"] == parameters["lqr.feedforward"] == ("Boolean", "true")
+    joint_position = model_variables.item_of(lqr, "strategy", "joint_position")
+    assert parameters["lqr.strategy"] == ("Integer", str(joint_position))
+    assert float(parameters["lqr.r"][1]) == 1e-5
     assert parameters["plant.initialization"] == (
         "Integer", str(model_variables.item_of(plant, "initialization", "equilibrium"))
     )
@@ -238,21 +243,23 @@ def reach_fmi2(reach):
 def test_the_fmi2_reach_runs_in_fmpys_ssp_simulator(reach_fmi2):
     """The reference FMU's angle reaches the controller (the exposed reference.angle is the
     minimum-jerk formula one step on: row k holds the outputs after the step from t_k), and
-    the arm follows it to within 1° of −π/4 at 2 s (measured 0.11°; it lags the reference by
-    up to 9.7°, 6.6° RMS over the movement: this plain scheduled design is no answer to the
-    issue's tracking targets, only the system that carries them)."""
+    the arm follows it within issue 16's targets: θ − θr 0.34° RMS over the movement
+    (measured; target 1°), 0.0033° off −π/4 at 2 s (target 0.05°)."""
     t = reach_fmi2["time"]
     np.testing.assert_allclose(
         reach_fmi2["reference.angle"], minimum_jerk_angle(t + STEP, 0.0, REACH_TARGET, 0.5), rtol=0, atol=1e-12
     )
+    error = reach_fmi2["elbow.angle"] - reach_fmi2["reference.angle"]
+    rms = np.sqrt(np.mean(error[t + STEP <= 0.5] ** 2))
+    assert rms < RMS_TARGET, f"RMS(θ − θr) = {math.degrees(rms):.3f}° over the movement"
     final = reach_fmi2["elbow.angle"][-1]
-    assert abs(final - REACH_TARGET) < REACH_TOLERANCE, f"θ(2 s) = {final} rad"
+    assert abs(final - REACH_TARGET) < FINAL_TARGET, f"θ(2 s) = {final} rad"
 
 
 def test_the_fmi3_reach_becomes_one_closed_loop_fmu(reach, reach_fmi2, tmp_path):
     """The FMI 3 reach as fmu-manipulation-toolbox's container (its Boolean start value
     included), simulated by fmpy: within 1° of −π/4 at 2 s. Its schedule differs from
-    simulate_ssp's (which starts from zero connectors): the angles differ by at most 2.9e-4
+    simulate_ssp's (which starts from zero connectors): the angles differ by at most 1.8e-4
     rad (measured), bound 1e-3."""
     _, ssp3, _, parameters = reach
     container = container_fmu(ssp3, parameters, tmp_path)

@@ -9,8 +9,9 @@
 //!   runs, so the start is the one `cargo xtask demo` reads from the controller.
 //! - `forearm_reach`: the reaching movement of issue 16. `forearm_reference` sends a
 //!   minimum-jerk reference from θ = 0 to θ = −π/4 in 0.5 s to the controller's
-//!   `reference.angle` and `reference.velocity`; the controller schedules its gains along it
-//!   (`scheduling = true`); the plant starts at rest at its operating point θ = 0
+//!   `reference.angle` and `reference.velocity`; the controller (joint-position weight,
+//!   r = 1e-5) schedules its gains and holding excitations along it (`scheduling = true`,
+//!   `feedforward = true`); the plant starts at rest at its operating point θ = 0
 //!   (initialization = equilibrium); both use `geometry = consistent`, whose paths are the
 //!   moment arms' integrals (the thesis's biceps is non-conservative past θ ≈ −0.405 rad).
 
@@ -45,6 +46,9 @@ const REFERENCE: [&str; 2] = [REFERENCE_ANGLE, "reference.velocity"];
 /// The reach: minimum jerk from 0 to −π/4 rad in 0.5 s, then held to 2 s.
 const REACH_TARGET: f64 = -PI / 4.0;
 const REACH_DURATION: f64 = 0.5;
+/// The controller's strategy and r for the reach: the design `cargo xtask demo --reach` runs
+/// (xtask/python/reaching.py, `DESIGNS[-1]`), which meets issue 16's tracking targets.
+const REACH_DESIGN: (&str, f64) = ("joint_position", 1e-5);
 
 /// Packages the FMUs and writes every SSP package; returns their paths (FMI 2, FMI 3 of each
 /// system in turn).
@@ -142,14 +146,6 @@ fn recorded() -> Vec<(&'static str, &'static str)> {
     RECORDED.iter().map(|name| ("plant", *name)).collect()
 }
 
-/// The controller's `strategy` item `full_state`.
-fn full_state() -> Parameter {
-    let strategy = STRATEGY
-        .value_of("full_state")
-        .expect("full_state is a strategy");
-    ("lqr.strategy".into(), "Integer", strategy.to_string())
-}
-
 /// The parameter of `component`'s enumeration `variable` at `item`.
 fn item(component: &str, variable: &str, enumeration: &Enumeration, item: &str) -> Parameter {
     let value = enumeration
@@ -189,7 +185,7 @@ fn perturbed_start() -> Result<Vec<Parameter>, String> {
     let op = operating_point(&p, 0.0).map_err(|e| e.to_string())?;
     let xn: [f64; 8] = state_vector(&op.state);
     let mut set = vec![
-        full_state(),
+        item("lqr", "strategy", &STRATEGY, "full_state"),
         item("plant", "initialization", &INITIALIZATION, "explicit"),
     ];
     let names = forearm::Params::default().names();
@@ -224,10 +220,12 @@ fn reach() -> System {
         real("reference.target_angle", REACH_TARGET),
         real("reference.start_time", 0.0),
         real("reference.duration", REACH_DURATION),
-        full_state(),
+        item("lqr", "strategy", &STRATEGY, REACH_DESIGN.0),
+        real("lqr.r", REACH_DESIGN.1),
         // fmpy's simulate_ssp reads any Boolean text as true (it tests value != 0.0): only
-        // true is written.
+        // true is written (feedforward is true by default: written to say so).
         ("lqr.scheduling".into(), "Boolean", "true".into()),
+        ("lqr.feedforward".into(), "Boolean", "true".into()),
         item("lqr", "geometry", &GEOMETRY, "consistent"),
         item("plant", "geometry", &GEOMETRY, "consistent"),
         item("plant", "initialization", &INITIALIZATION, "equilibrium"),
@@ -235,9 +233,10 @@ fn reach() -> System {
     ];
     System {
         name: "forearm_reach",
-        description: "forearm_plant under forearm_lqr (full-state LQR, gains scheduled along \
-                      the reference) following forearm_reference's minimum-jerk reach from \
-                      rest at 0 to -pi/4 rad in 0.5 s, consistent geometry",
+        description: "forearm_plant under forearm_lqr (joint-position LQR, r = 1e-5, gains and \
+                      holding excitations scheduled along the reference) following \
+                      forearm_reference's minimum-jerk reach from rest at 0 to -pi/4 rad in \
+                      0.5 s, consistent geometry",
         parameter_set: "reach",
         parameters,
         components,
