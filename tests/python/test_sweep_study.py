@@ -8,8 +8,8 @@ No FMU runs here: the files are checked against the checked-in model description
 2. every kind of mistake in a study file is reported up front, naming its field, all at once;
 3. random samples are reproducible from the seed and a larger study starts with the runs of
    a smaller one; run ids depend on the parameter values only;
-4. the settling time and the peak excitation follow their definitions on trajectories whose
-   answer is known.
+4. the settling time, the overshoot and the peak excitation follow their definitions on
+   trajectories whose answer is known.
 """
 
 from __future__ import annotations
@@ -127,7 +127,9 @@ MISTAKES = [
     (LOOP.replace('kind = "loop"', 'kind = "fmu"\nfmu = "lqr"') + "r = { value = 0.1 }", "results.metrics", "needs a closed loop"),
     (LOOP.replace("duration = 1.0", "duration = 1.0\nperturbation = [0, 0, 30, 30, 0, 0, 0.2, 0]") + "r = { value = 0.1 }",
      "results.metrics", "settling_time needs a perturbation of θ"),
-    (LOOP.replace('["settling_time"]', '["overshoot"]') + "r = { value = 0.1 }", "results.metrics", "'overshoot' is not one of"),
+    (LOOP.replace('["settling_time"]', '["undershoot"]') + "r = { value = 0.1 }", "results.metrics", "'undershoot' is not one of"),
+    (LOOP.replace("duration = 1.0", "duration = 1.0\nperturbation = [0, 0, 30, 30, 0, 0, 0.2, 0]").replace(
+        '["settling_time"]', '["overshoot"]') + "r = { value = 0.1 }", "results.metrics", "overshoot needs a perturbation of θ"),
     (LOOP.replace('[results]', '[results]\noutputs = ["elbow.angel"]') + "r = { value = 0.1 }", "results.outputs", "did you mean elbow.angle"),
     (LOOP.replace('[results]', '[results]\noutputs = ["strategy", "K"]') + "r = { value = 0.1 }", "results.outputs",
      "'strategy' has type Enumeration: only Float64"),
@@ -207,6 +209,22 @@ def test_settling_time_is_the_first_time_from_which_the_error_stays_in_the_band(
     # NaN (a failed state) is not inside the band.
     assert math.isnan(metrics.settling_time(t[:4], np.array([0.2, math.nan, math.nan, math.nan]), 0.02))
     assert metrics.settling_time(t[:4], np.array([0.2, math.nan, 0.0, 0.0]), 0.02) == 1.0
+
+
+def test_the_overshoot_is_the_largest_excursion_past_the_target_opposite_the_start():
+    # From above (+0.2): the excursions below 0 count, the largest is 0.05.
+    assert metrics.overshoot(np.array([0.2, 0.05, -0.03, -0.05, 0.01, -0.02])) == 0.05
+    # From below: the excursions above 0 count.
+    assert metrics.overshoot(np.array([-0.2, -0.1, 0.04, 0.01])) == 0.04
+    # Never past the target, or a deviation that grows on the side it started: no overshoot.
+    assert metrics.overshoot(np.array([0.2, 0.1, 0.0, 0.01])) == 0.0
+    assert metrics.overshoot(np.array([0.2, 0.3, 0.5])) == 0.0
+    # A steady error on the far side is an overshoot too (a controller without integral
+    # action that ends past the target).
+    assert metrics.overshoot(np.array([0.2, -0.1, -0.1, -0.1])) == 0.1
+    assert math.isnan(metrics.overshoot(np.array([0.2, -0.1, math.nan])))
+    row = metrics.evaluate(["overshoot"], {"elbow.angle": np.array([1.2, 0.9, 1.1])}, 1.0, 0.02)
+    assert row == {"overshoot": pytest.approx(0.1, abs=1e-15)}
 
 
 def test_the_peak_excitation_leaves_out_the_u_computed_at_the_end():

@@ -7,6 +7,9 @@
   operating point x_op. A loop starts outside the band (a study needs a θ perturbation),
   so its settling time is at least one step.
 - ``final_error`` (rad): θ(T) − θ_op at the end of the run, signed.
+- ``overshoot`` (rad): the largest excursion of θ − θ_op past θ_op to the side opposite the
+  initial deviation θ(0) − θ_op, over the run (a steady error on that side counts too);
+  0 if θ never crosses θ_op, NaN if θ is NaN somewhere.
 - ``peak_tendon_strain``: the largest tendon strain εt of each muscle over the run
   (columns ``peak(biceps.tendon_strain)``, ``peak(triceps.tendon_strain)``; 0.1 is the
   rupture limit).
@@ -19,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-ALL = ("settling_time", "peak_tendon_strain", "peak_excitation", "final_error")
+ALL = ("settling_time", "peak_tendon_strain", "peak_excitation", "final_error", "overshoot")
 SETTLING_BAND = 0.02
 STRAINS = ("biceps.tendon_strain", "triceps.tendon_strain")
 EXCITATIONS = ("u1", "u2")
@@ -45,6 +48,12 @@ def settling_time(time: np.ndarray, error: np.ndarray, band_fraction: float) -> 
     return float(time[last + 1]) if last + 1 < time.size else float("nan")
 
 
+def overshoot(error: np.ndarray) -> float:
+    """The largest excursion of ``error`` past 0 to the side opposite ``error[0]`` (0 if none)."""
+    past = -np.sign(error[0]) * error
+    return float("nan") if np.isnan(error).any() else max(0.0, float(np.max(past)))
+
+
 def evaluate(wanted, trajectory: dict, target_angle: float | None, band_fraction: float) -> dict:
     """The columns of the metrics ``wanted`` from ``trajectory`` (time and the RECORDED
     outputs, u1 and u2 in a loop, as arrays)."""
@@ -56,6 +65,8 @@ def evaluate(wanted, trajectory: dict, target_angle: float | None, band_fraction
             values.update({f"peak({u})": float(np.max(trajectory[u][:-1])) for u in EXCITATIONS})
         elif metric == "final_error":
             values[metric] = float(trajectory["elbow.angle"][-1] - target_angle)
+        elif metric == "overshoot":
+            values[metric] = overshoot(trajectory["elbow.angle"] - target_angle)
         else:
             error = trajectory["elbow.angle"] - target_angle
             values[metric] = settling_time(trajectory["time"], error, band_fraction)

@@ -238,8 +238,9 @@ def _parse(document: dict, descriptions: dict, problems: _Problems) -> Study:
             problems.add("results.metrics", f"{m!r} is not one of {', '.join(metrics.ALL)}")
         elif m not in allowed or (kind == "fmu" and duration == 0):
             problems.add("results.metrics", f"{m!r} needs a closed loop (peak_tendon_strain: the plant stepped)")
-    if "settling_time" in wanted and kind == "loop" and perturbation[0] == 0:
-        problems.add("results.metrics", "settling_time needs a perturbation of θ (run.perturbation[0] != 0)")
+    for m in ("settling_time", "overshoot"):
+        if m in wanted and kind == "loop" and perturbation[0] == 0:
+            problems.add("results.metrics", f"{m} needs a perturbation of θ (run.perturbation[0] != 0)")
     band = results.get("settling_band", metrics.SETTLING_BAND)
     if not _number(band) or not 0 < band < 1:
         problems.add("results.settling_band", f"{band!r}: a fraction of the initial deviation, in (0, 1)")
