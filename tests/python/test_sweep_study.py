@@ -83,6 +83,41 @@ def test_the_monte_carlo_draws_every_table_5_1_parameter_within_20_percent(descr
     assert set(by_name["strategy"].targets) == {"lqr"}
 
 
+def test_the_integral_study_crosses_the_monte_carlo_subjects_with_both_laws_and_loads(descriptions):
+    """monte_carlo_integral.toml: the 400 subjects of monte_carlo.toml, each with and without
+    integral action, unloaded and with 5 kg in the hand of the plant only; the controller is
+    the nominal one. monte_carlo_operating_points.toml draws the same subjects again."""
+    s = study.load(STUDIES / "monte_carlo_integral.toml", descriptions)
+    subjects = sampling.runs(study.load(STUDIES / "monte_carlo.toml", descriptions))
+    runs = sampling.runs(s)
+    assert s.controller_design == "nominal" and len(runs) == 4 * len(subjects) == 1600
+    assert {p.name: set(p.targets) for p in s.cross} == {
+        "hand_mass": {"plant"}, "integral_action": {"lqr"}, "integral_weight": {"lqr"}}
+    assert all(set(p.targets) == {"plant"} for p in s.parameters if p.spec == "relative")
+    combinations = [(0.0, False), (0.0, True), (5.0, False), (5.0, True)]  # the last fastest
+    for k, run in enumerate(runs):
+        subject = subjects[k // 4].values
+        assert {n: run.values[n] for n in subject} == subject
+        assert (run.values["hand_mass"], run.values["integral_action"], run.values["integral_weight"]) == (
+            *combinations[k % 4], 100.0)
+    points = sampling.runs(study.load(STUDIES / "monte_carlo_operating_points.toml", descriptions))
+    assert len(points) == 800
+    for k, run in enumerate(points):
+        varied = {n: v for n, v in subjects[k // 2].values.items() if n != "strategy"}
+        assert {n: run.values[n] for n in varied} == varied
+        assert run.values["hand_mass"] == (0.0, 5.0)[k % 2]
+
+
+def test_crossed_values_leave_the_samples_as_they_were(tmp_path, descriptions):
+    plain = RANDOM.format(samples=5, seed=3)
+    crossed = plain.replace("seed = 3", 'seed = 3\ncross = { "R2" = [150.0, 300.0], hand_mass = [1.0] }')
+    before, after = (sampling.runs(load_text(tmp_path, descriptions, t)) for t in (plain, crossed))
+    assert len(after) == 2 * len(before)
+    for k, run in enumerate(after):
+        assert run.values == {**before[k // 2].values, "R2": (150.0, 300.0)[k % 2], "hand_mass": 1.0}
+    assert len({r.id for r in after}) == 10
+
+
 def test_a_nominal_design_leaves_the_controller_at_the_fmus_defaults(tmp_path, descriptions):
     text = LOOP.replace('kind = "loop"', 'kind = "loop"\ncontroller_design = "nominal"')
     s = load_text(tmp_path, descriptions, text + '"forearm.mass" = { value = 1.5 }\nr = { value = 0.1 }')
@@ -104,7 +139,27 @@ metrics = ["settling_time"]
 [parameters]
 """
 
+RANDOM_LOOP = LOOP.replace('method = "grid"', 'method = "random"\nsamples = 4\nseed = 1')
+
 MISTAKES = [
+    (LOOP.replace('method = "grid"', 'method = "grid"\ncross = { r = [0.1] }') + "R1 = { value = 100.0 }",
+     "sampling.cross", 'only for method = "random"'),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { r = [0.1, 0.1] }") + "R1 = { value = 100.0 }",
+     'sampling.cross."r"', "lists a value twice"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { r = [0.1, 0.2] }") + "r = { uniform = [0.1, 1.0] }",
+     'sampling.cross."r"', "is in [parameters] too"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { r = [] }") + "R1 = { value = 100.0 }",
+     'sampling.cross."r"', "must be a non-empty list"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { hand_mass = [1.0, 600.0] }") + "R1 = { value = 100.0 }",
+     'sampling.cross."hand_mass".values', "600.0 is outside the range [0.0, 500.0]"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { integral_action = [false, 1] }") + "R1 = { value = 100.0 }",
+     'sampling.cross."integral_action".values', "1 is not true or false"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { \"u1\" = [0.1] }") + "R1 = { value = 100.0 }",
+     'sampling.cross."u1"', "the closed loop sets it"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { hand_masss = [1.0] }") + "R1 = { value = 100.0 }",
+     'sampling.cross."hand_masss"', "did you mean hand_mass"),
+    (RANDOM_LOOP.replace("seed = 1", "seed = 1\ncross = { hand_mass = [1.0] }").replace(
+        "[results]", '[results]\nplot = "cross"') + "R1 = { value = 100.0 }", "results.plot", "a sampling.cross parameter of several values"),
     (LOOP + '"forearm.mas" = { value = 1.0 }', 'parameters."forearm.mas": no such variable', "did you mean forearm.mass"),
     (LOOP + '"forearm.mass" = { values = [1.0, 60.0] }', 'parameters."forearm.mass".values', "60.0 is outside the range [0.0, 50.0]"),
     (LOOP + "r = { linspace = [0.01, 1.0, -3] }", 'parameters."r".linspace', "count -3 must be a whole number >= 1"),

@@ -33,7 +33,7 @@ RESULTS = "results.parquet"
 
 def schema(study: Study) -> pa.Schema:
     fields = [pa.field("index", pa.int64()), pa.field("run_id", pa.string())]
-    fields += [pa.field(p.name, COLUMN_TYPES.get(p.type, pa.float64)()) for p in study.parameters]
+    fields += [pa.field(p.name, COLUMN_TYPES.get(p.type, pa.float64)()) for p in (*study.parameters, *study.cross)]
     fields += [pa.field(c, pa.float64()) for m in study.metrics for c in metrics.columns(m)]
     fields += [pa.field(o.name, pa.float64()) for o in study.outputs]
     fields += [pa.field(n, pa.string()) for n in ("status", "message", "warnings")]

@@ -4,7 +4,10 @@ A run's id is a hash of its parameter values alone (names and exact values), so 
 re-run recognises the runs it has done whatever their order or number. Random samples are
 drawn as one matrix of uniform numbers from numpy's PCG64 seeded with ``sampling.seed``,
 one row per sample and one column per parameter in the file's order: with the same seed,
-the first n samples of a larger study are those of a study of n samples.
+the first n samples of a larger study are those of a study of n samples. Each sample runs
+with every combination of the values of ``sampling.cross`` (last parameter fastest), which
+take no column of the matrix: the samples are those of the study without them, and the
+runs of sample s are the indices s·C to s·C + C − 1 for C combinations.
 """
 
 from __future__ import annotations
@@ -65,7 +68,10 @@ def runs(study: Study) -> list[Run]:
         rows = itertools.product(*(_grid_values(p) for p in study.parameters))
     else:
         uniform = np.random.Generator(np.random.PCG64(study.seed)).random((study.samples, len(names)))
-        rows = ([_from_uniform(p, float(u)) for p, u in zip(study.parameters, row)] for row in uniform)
+        samples = ([_from_uniform(p, float(u)) for p, u in zip(study.parameters, row)] for row in uniform)
+        names += [p.name for p in study.cross]
+        combinations = list(itertools.product(*(p.argument for p in study.cross)))
+        rows = (sample + list(combination) for sample in samples for combination in combinations)
     result = []
     for index, row in enumerate(rows):
         values = dict(zip(names, row))

@@ -23,7 +23,7 @@ ROLES = ("plant", "lqr")
 KINDS = ("loop", "fmu")
 METHODS = ("grid", "random")
 DESIGNS = ("matched", "nominal")
-PLOTS = ("gains", "monte_carlo")
+PLOTS = ("gains", "monte_carlo", "cross")
 #: Sampling keys of a parameter: those of a grid, those of random sampling.
 GRID_SPECS = ("value", "values", "linspace", "logspace")
 RANDOM_SPECS = ("value", "values", "uniform", "normal", "relative")
@@ -40,7 +40,7 @@ LOOP_SETS_PREFIX = "initial."
 KEYS = {
     "": ("name", "description", "run", "sampling", "parameters", "results"),
     "run": ("kind", "fmu", "duration", "step", "perturbation", "controller_design"),
-    "sampling": ("method", "samples", "seed"),
+    "sampling": ("method", "samples", "seed", "cross"),
     "results": ("outputs", "metrics", "settling_band", "plot"),
 }
 
@@ -89,6 +89,8 @@ class Study:
     samples: int | None
     seed: int | None
     parameters: tuple[Parameter, ...]
+    #: Parameters run at each of their values for every random sample (sampling.cross).
+    cross: tuple[Parameter, ...]
     outputs: tuple[Output, ...]
     metrics: tuple[str, ...]
     settling_band: float
@@ -109,7 +111,7 @@ class Study:
             "perturbation": list(self.perturbation),
             "parameters": {
                 p.name: {"targets": dict(p.targets), "items": p.items, "type": p.type}
-                for p in self.parameters
+                for p in (*self.parameters, *self.cross)
             },
             "outputs": [(o.name, o.role, o.vr) for o in self.outputs],
             "metrics": list(self.metrics),
@@ -225,8 +227,9 @@ def _parse(document: dict, descriptions: dict, problems: _Problems) -> Study:
     parsed = tuple(
         p
         for name, spec in parameters.items()
-        if (p := _parameter(name, spec, kind, roles, design, method, descriptions, problems))
+        if (p := _parameter(f'parameters."{name}"', name, spec, kind, roles, design, method, descriptions, problems))
     )
+    crossed = _cross(sampling.get("cross", {}), parameters, kind, roles, design, method, descriptions, problems)
     outputs = _outputs(results.get("outputs", []), roles, descriptions, problems)
     wanted = results.get("metrics", [])
     allowed = metrics.ALL if kind == "loop" else (("peak_tendon_strain",) if fmu == "plant" else ())
@@ -245,13 +248,17 @@ def _parse(document: dict, descriptions: dict, problems: _Problems) -> Study:
     if not _number(band) or not 0 < band < 1:
         problems.add("results.settling_band", f"{band!r}: a fraction of the initial deviation, in (0, 1)")
     plot = results.get("plot")
-    names = {p.name for p in parsed}
+    names = {p.name for p in (*parsed, *crossed)}
     if plot is not None and plot not in PLOTS:
         problems.add("results.plot", f"{plot!r} is not one of {', '.join(PLOTS)}")
     elif plot == "gains" and not ({"strategy", "r"} <= names and any(o.name.startswith("K[") for o in outputs)):
         problems.add("results.plot", '"gains" needs the parameters strategy and r and the output K')
     elif plot == "monte_carlo" and not wanted:
         problems.add("results.plot", '"monte_carlo" needs metrics')
+    elif plot == "cross" and not (any(len(p.argument) > 1 for p in crossed)
+                                  and {"final_error", "overshoot", "settling_time"} <= set(wanted)):
+        problems.add("results.plot", '"cross" needs a sampling.cross parameter of several values and the metrics '
+                     "final_error, overshoot and settling_time")
     columns = [*names, *(o.name for o in outputs), *(c for m in wanted if m in metrics.ALL for c in metrics.columns(m))]
     for clash in sorted({c for c in columns if columns.count(c) > 1}):
         problems.add("results.outputs", f"{clash!r} would name two columns (parameters, outputs and metrics share the table)")
@@ -270,6 +277,7 @@ def _parse(document: dict, descriptions: dict, problems: _Problems) -> Study:
         samples=samples,
         seed=seed,
         parameters=parsed,
+        cross=crossed,
         outputs=outputs,
         metrics=tuple(wanted),
         settling_band=float(band) if _number(band) else metrics.SETTLING_BAND,
@@ -286,8 +294,29 @@ def _suggest(name: str, names) -> str:
     return f" (did you mean {', '.join(close)}?)" if close else ""
 
 
-def _parameter(name, spec, kind, roles, design, method, descriptions, problems) -> Parameter | None:
-    field = f'parameters."{name}"'
+def _cross(cross, parameters, kind, roles, design, method, descriptions, problems) -> tuple[Parameter, ...]:
+    """The parameters of sampling.cross (name -> list of values), checked like a grid's values."""
+    if not isinstance(cross, dict):
+        problems.add("sampling.cross", "must be a table of parameter names and lists of values")
+        return ()
+    if cross and method != "random":
+        problems.add("sampling.cross", 'only for method = "random" (a grid runs every combination already)')
+        return ()
+    crossed = []
+    for name, values in cross.items():
+        field = f'sampling.cross."{name}"'
+        if name in parameters:
+            problems.add(field, "is in [parameters] too: give each parameter in one place")
+        elif not isinstance(values, list) or not values:
+            problems.add(field, "must be a non-empty list of values")
+        elif p := _parameter(field, name, {"values": values}, kind, roles, design, "grid", descriptions, problems):
+            if len(set(p.argument)) < len(p.argument):
+                problems.add(field, f"{p.argument}: lists a value twice")
+            crossed.append(p)
+    return tuple(crossed)
+
+
+def _parameter(field, name, spec, kind, roles, design, method, descriptions, problems) -> Parameter | None:
     found = {role: _variables(descriptions[role]).get(name) for role in roles}
     found = {role: v for role, v in found.items() if v is not None}
     if not found:
