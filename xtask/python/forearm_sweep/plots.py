@@ -6,6 +6,12 @@
 - ``monte_carlo`` (xtask/studies/monte_carlo.toml): the distribution of each metric over
   the population, and the sensitivity of settling time and peak biceps strain to each
   parameter as Spearman's rank correlation over the samples.
+- ``cross`` (xtask/studies/monte_carlo_integral.toml): a random study with ``sampling.cross``
+  compared along its last crossed parameter of several values (the "law", e.g.
+  integral_action), a row of panels per combination of the other crossed values (e.g.
+  hand_mass): the distributions of |final error| and overshoot (in degrees, log axes) and,
+  subject by subject, the overshoot and the settling time under each later value against
+  the first.
 """
 
 from __future__ import annotations
@@ -105,7 +111,74 @@ def monte_carlo(study: Study, data: dict, path: Path) -> None:
     plt.close(figure)
 
 
+def _ecdf(axis, values: np.ndarray, label: str) -> None:
+    """The empirical distribution of the positive values on a log axis; the label counts
+    the zeros and NaNs it cannot show."""
+    shown = np.sort(values[np.isfinite(values) & (values > 0)])
+    left = [f"{n} {what}" for n, what in ((np.sum(values == 0), "at 0"), (np.sum(np.isnan(values)), "NaN")) if n]
+    note = f" ({', '.join(left)})" if left else ""
+    axis.step(shown, np.arange(1, shown.size + 1) / values.size, where="post", label=f"{label}{note}")
+    axis.set_xscale("log")
+
+
+def _paired(axis, first: np.ndarray, later: np.ndarray, never: float, label: str) -> None:
+    """Subject by subject: ``later`` against ``first``; NaN (never settled) drawn at ``never``."""
+    x, y = (np.where(np.isnan(v), never, v) for v in (first, later))
+    worse = np.sum(later > first) + np.sum(np.isnan(later) & ~np.isnan(first))
+    axis.scatter(x, y, s=6, label=f"{label}: {worse} of {first.size} above the diagonal")
+    top = max(np.max(x), np.max(y))
+    axis.plot([0, top], [0, top], color="black", linewidth=0.8)
+
+
+def cross(study: Study, data: dict, path: Path) -> None:
+    """The study's runs compared along its last crossed parameter of several values."""
+    crossed = [p for p in study.cross if len(p.argument) > 1]
+    law, others = crossed[-1], crossed[:-1]
+    combinations = int(np.prod([len(p.argument) for p in study.cross]))
+    sample = data["index"] // combinations
+    groups = sorted({tuple(data[p.name][k] for p in others) for k in range(sample.size)})
+    figure, axes = plt.subplots(len(groups), 4, figsize=(20, 4.8 * len(groups)), squeeze=False)
+    never = 1.1 * study.duration
+    for row, group in zip(axes, groups):
+        in_group = np.all([data[p.name] == v for p, v in zip(others, group)], axis=0)
+        by_value = {}
+        for value in law.argument:
+            rows = in_group & (data[law.name] == value)
+            order = np.argsort(sample[rows])
+            by_value[value] = {c: data[c][rows][order] for c in ("final_error", "overshoot", "settling_time")}
+            by_value[value]["sample"] = sample[rows][order]
+            label = f"{law.name} = {value}"
+            _ecdf(row[0], np.degrees(np.abs(by_value[value]["final_error"])), label)
+            _ecdf(row[1], np.degrees(by_value[value]["overshoot"]), label)
+        first, *later = law.argument
+        for value in later:
+            both = np.intersect1d(by_value[first]["sample"], by_value[value]["sample"])
+            pick = {v: np.isin(by_value[v]["sample"], both) for v in (first, value)}
+            label = f"{law.name} = {value} against {first}"
+            for axis, column, scale, missing in ((row[2], "overshoot", np.degrees, np.nan),
+                                                 (row[3], "settling_time", np.asarray, never)):
+                _paired(axis, scale(by_value[first][column][pick[first]]), scale(by_value[value][column][pick[value]]),
+                        missing, label)
+        where = ", ".join(f"{p.name} = {v}" for p, v in zip(others, group))
+        titles = ("|final error| |θ(T) − θ_op| (°)", "overshoot past θ_op (°)", "overshoot (°), subject by subject",
+                  f"settling time (s, {100 * study.settling_band:g} % band) by subject; never: {never:g}")
+        for axis, title in zip(row, titles):
+            axis.set_title(title, fontsize="medium")
+            axis.grid(True, which="both", alpha=0.3)
+            axis.legend(fontsize="small", loc="upper left")
+        row[0].set_ylabel(f"{where}\nfraction of the runs" if where else "fraction of the runs")
+        row[1].set_ylabel("fraction of the runs")
+        for axis in row[2:]:
+            axis.set_xlabel(f"{law.name} = {first}")
+            axis.set_ylabel(", ".join(f"{law.name} = {v}" for v in later))
+    failed = f", {data['failed']} failed (see their messages)" if data["failed"] else ""
+    figure.suptitle(f"{study.description}: {data['index'].size} runs{failed}")
+    figure.tight_layout()
+    figure.savefig(path, dpi=90)
+    plt.close(figure)
+
+
 def draw(study: Study, results: Path, path: Path) -> None:
     """Draws the plot the study names from its results into ``path``."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    {"gains": gains, "monte_carlo": monte_carlo}[study.plot](study, _columns(results), path)
+    {"gains": gains, "monte_carlo": monte_carlo, "cross": cross}[study.plot](study, _columns(results), path)

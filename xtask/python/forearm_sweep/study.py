@@ -124,6 +124,8 @@ class Study:
         plan = self.plan()
         plan["controller_design"] = self.controller_design
         plan["parameters"] = sorted(plan["parameters"])
+        if self.cross:  # (a key of its own only then: results of studies without stay valid)
+            plan["cross"] = [p.name for p in self.cross]
         return plan
 
 
