@@ -470,3 +470,38 @@ def test_the_scheduler_option_runs_on_a_separate_cluster(tmp_path, fmus, descrip
     assert len(set(remote["worker"])) == 1 and remote["worker"][0].startswith("tcp://127.0.0.1:")
     serial = runner.run_study(study.load(path, descriptions), fmus, tmp_path / "serial")
     assert outcome(remote) == outcome(table(serial))
+
+
+# --- 6. integral action over the Monte Carlo subjects ---------------------------------------------
+
+
+def test_integral_action_lowers_the_final_error_of_the_nominal_controller(tmp_path, fmus, descriptions):
+    """xtask/studies/monte_carlo_integral.toml cut to its first 8 subjects and 1 s: with one
+    controller designed on the nominal arm, every subject that has an operating point at θ = 0
+    (the plant's equilibrium initialization, monte_carlo_operating_points.toml) ends nearer θ_op
+    with integral action than without, unloaded and with the 5 kg hand mass the controller does
+    not know of; a subject whose biceps fibre leaves its force–length range under the load
+    (the plant warns: no active force, the forearm falls whatever the law) is left out, and
+    there are few of them."""
+    shipped = (REPO_ROOT / "xtask" / "studies" / "monte_carlo_integral.toml").read_text()
+    cut = shipped.replace("samples = 400", "samples = 8").replace("duration = 3.0", "duration = 1.0")
+    assert cut.count("samples = 8") == cut.count("duration = 1.0") == 1
+    rows = table(runner.run_study(load(tmp_path, descriptions, cut), fmus, tmp_path / "loop"))
+    points = (REPO_ROOT / "xtask" / "studies" / "monte_carlo_operating_points.toml").read_text()
+    held = table(runner.run_study(load(tmp_path, descriptions, points.replace("samples = 400", "samples = 8")), fmus,
+                                  tmp_path / "points"))
+    has_point = {(k // 2, held["hand_mass"][k]) for k in range(16) if held["status"][k] == "ok"}
+    assert rows["status"] == ["ok"] * 32
+    final, falls = {}, set()
+    for k in range(32):
+        key = (k // 4, rows["hand_mass"][k])
+        final[key, rows["integral_action"][k]] = abs(rows["final_error"][k])
+        if rows["integral_action"][k] and "left the force–length range" in rows["warnings"][k]:
+            falls.add(key)
+    compared = sorted(has_point - falls)
+    for subject, hand_mass in compared:
+        without, with_ = final[(subject, hand_mass), False], final[(subject, hand_mass), True]
+        print(f"subject {subject}, hand mass {hand_mass} kg: |θ(T) − θ_op| {without:.3e} rad without, {with_:.3e} with")
+        assert with_ < without, (subject, hand_mass)
+    print(f"left out: {sorted(falls)} (the biceps fibre left its force–length range)")
+    assert len(falls) <= 2 and len(compared) >= 12
