@@ -21,6 +21,10 @@
    runner ships its code and the FMUs' bytes, and the results equal the serial run. (The
    plots are drawn there and in 4; that they draw, and the Monte Carlo plot's settling band
    and title, are all these tests check of them.)
+6. xtask/studies/monte_carlo_integral.toml, cut to 8 subjects and 1 s: integral action lowers
+   the final error of the nominal controller for every subject with an operating point,
+   unloaded and with 5 kg in the hand, and ``forearm_sweep.summary`` gives the figures of
+   the same rows.
 """
 
 from __future__ import annotations
@@ -46,7 +50,7 @@ from conftest import REPO_ROOT
 sys.path.insert(0, str(REPO_ROOT / "xtask" / "python"))
 import demo  # noqa: E402
 from forearm_sweep import __main__ as command_line  # noqa: E402
-from forearm_sweep import plots, results, runner, sampling, study, worker  # noqa: E402
+from forearm_sweep import plots, results, runner, sampling, study, summary, worker  # noqa: E402
 
 pytestmark = pytest.mark.rust
 
@@ -505,3 +509,16 @@ def test_integral_action_lowers_the_final_error_of_the_nominal_controller(tmp_pa
         assert with_ < without, (subject, hand_mass)
     print(f"left out: {sorted(falls)} (the biceps fibre left its force–length range)")
     assert len(falls) <= 2 and len(compared) >= 12
+    # forearm_sweep.summary pairs the same runs: its figures are those of the rows here.
+    records = summary.compare(tmp_path / "loop", "integral_action", tmp_path / "points")
+    for record in records:
+        hand_mass, law = record["group"]["hand_mass"], record["integral_action"]
+        subjects = sorted(s for s, m in has_point if m == hand_mass)
+        assert (record["subjects"], record["no_operating_point"]) == (len(subjects), 8 - len(subjects))
+        error = np.degrees([final[(s, hand_mass), law] for s in subjects])
+        assert record["final_error_deg"]["median"] == pytest.approx(np.median(error), rel=1e-12)
+        if law:
+            overshoot = {(k // 4, rows["integral_action"][k]): rows["overshoot"][k] for k in range(32)
+                         if rows["hand_mass"][k] == hand_mass}
+            worse = sum(overshoot[s, True] > overshoot[s, False] + summary.OVERSHOOT_TOLERANCE for s in subjects)
+            assert (record["compared"], record["worse_overshoot"]) == (len(subjects), worse)

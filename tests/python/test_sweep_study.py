@@ -99,7 +99,7 @@ def test_the_integral_study_crosses_the_monte_carlo_subjects_with_both_laws_and_
         subject = subjects[k // 4].values
         assert {n: run.values[n] for n in subject} == subject
         assert (run.values["hand_mass"], run.values["integral_action"], run.values["integral_weight"]) == (
-            *combinations[k % 4], 100.0)
+            *combinations[k % 4], 1000.0)
     points = sampling.runs(study.load(STUDIES / "monte_carlo_operating_points.toml", descriptions))
     assert len(points) == 800
     for k, run in enumerate(points):
