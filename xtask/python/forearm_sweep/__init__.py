@@ -8,10 +8,12 @@ reports (final values of outputs, and the loop's metrics). Modules:
 - ``sampling``: the study's runs, each with a stable id from its parameters;
 - ``worker``: what a Dask worker runs: each FMU unpacked and instantiated once, reset
   between runs (``FmuPool``, installed on every worker by ``FmuPlugin``);
-- ``metrics``: settling time, peak tendon strain, peak excitation, final error;
+- ``metrics``: settling time, peak tendon strain, peak excitation, final error, overshoot;
 - ``results``: one row per run in Parquet part files, resumed and merged;
 - ``runner``: the study on a Dask cluster (or serially, in this process);
 - ``plots``: the figures of the shipped studies;
+- ``summary``: two control laws of a crossed study compared subject by subject
+  (``python -m forearm_sweep.summary``);
 - ``__main__``: the command line (``python -m forearm_sweep``, ``cargo xtask sweep``).
 
 Workers import ``worker``, ``metrics``, ``demo`` (the fmpy master of the closed loop) and
