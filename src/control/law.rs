@@ -66,6 +66,25 @@ impl<const N: usize, const M: usize> Law<N, M> {
         }
     }
 
+    /// u = um − K (x − xm) − Kξ ξ: the law about a model's state xm and excitation um (the
+    /// model-following design of [`super::internal_model`]), clamped to `limits`.
+    pub fn about(
+        &self,
+        x: &[f64; N],
+        model: (&[f64; N], &[f64; M]),
+        integral: f64,
+        limits: Limits,
+    ) -> Excitation<M> {
+        let z = SVector::from(*x) - SVector::from(*model.0);
+        let v = self.gain * z;
+        let unsaturated: [f64; M] =
+            std::array::from_fn(|i| model.1[i] - v[i] - self.integral_gain[i] * integral);
+        Excitation {
+            applied: unsaturated.map(|u| u.clamp(limits.min, limits.max)),
+            unsaturated,
+        }
+    }
+
     /// Whether ξ may grow by `error` (θ − θr) now: not when every excitation it moves is held
     /// at a limit that the growth would push it further beyond (conditional integration).
     pub fn integrates(&self, excitation: &Excitation<M>, error: f64, limits: Limits) -> bool {

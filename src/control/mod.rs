@@ -3,6 +3,7 @@
 
 pub mod analysis;
 pub mod delay;
+pub mod internal_model;
 pub mod law;
 pub mod linearize;
 pub mod lqi;

@@ -53,10 +53,11 @@ pub enum Control {
     Feedforward,
     FeedbackDelay,
     Predictor,
+    ModelFollowing,
 }
 
 impl Control {
-    pub const ALL: [Self; 12] = [
+    pub const ALL: [Self; 13] = [
         Self::ReferenceAngle,
         Self::ReferenceVelocity,
         Self::Tracking,
@@ -69,6 +70,7 @@ impl Control {
         Self::Feedforward,
         Self::FeedbackDelay,
         Self::Predictor,
+        Self::ModelFollowing,
     ];
 }
 

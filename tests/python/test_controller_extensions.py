@@ -233,3 +233,21 @@ def test_tracking_a_constant_reference_holds_another_posture(new_instance):
     print(f"θ(3 s) − θr: {plain[-1] - 0.3:.4f} rad without, {integral[-1] - 0.3:.2e} rad with integral action")
     assert abs(plain[-1] - 0.3) > 1e-3
     assert abs(integral[-1] - 0.3) < 1e-4
+
+
+def test_model_following_integral_action_leaves_a_nominal_arm_as_it_was(new_instance):
+    """On the nominal arm the internal model predicts the loop: ξ stays near 0 and θ(t) is
+    the plain law's to 1e-6 rad (the model integrates at rtol 1e-8, the plant at 1e-6),
+    where plain integral action overshoots by degrees; with an unknown 2 kg load the error
+    is gone by 3 s."""
+    lqi = {"integral_action": True, "integral_weight": 1000.0}
+    plain, _ = loop(new_instance, {}, {}, 2.0)
+    following, _ = loop(new_instance, {}, {**lqi, "model_following": True}, 2.0)
+    integral, _ = loop(new_instance, {}, lqi, 2.0)
+    print(f"max |θ − θ_plain|: model following {np.max(np.abs(following - plain)):.2e} rad, "
+          f"plain integral {np.max(np.abs(integral - plain)):.2e} rad")
+    assert np.max(np.abs(following - plain)) < 1e-6
+    assert np.max(np.abs(integral - plain)) > 1e-2
+    loaded, _ = loop(new_instance, {"hand_mass": 2.0}, {**lqi, "model_following": True}, 3.0)
+    print(f"θ(3 s) with 2 kg: {math.degrees(loaded[-1]):.2e}°")
+    assert abs(math.degrees(loaded[-1])) < 0.01

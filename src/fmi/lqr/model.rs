@@ -4,6 +4,7 @@
 
 use super::history::{History, Sample};
 use crate::codec::{Reader, Writer};
+use crate::control::internal_model::InternalModel;
 use crate::control::law::{Excitation, Law, Reference};
 use crate::control::lqr::{Design, DesignError, InputWeights, Limits, Strategy, design_with};
 use crate::control::predictor::Predictor;
@@ -14,6 +15,7 @@ use crate::fmi::rows::{Control, ScheduleEntry, Source, Stored, Table};
 use crate::fmi::set::SetSpec;
 use crate::fmi::store::Store;
 use crate::fmi::{Category, Log, Model, StepFailure};
+use crate::params::Params;
 use nalgebra::SVector;
 use std::marker::PhantomData;
 
@@ -28,6 +30,8 @@ pub struct LqrModel<S: SetSpec, const M: usize, const N: usize> {
     pub(super) design: Design<N, M>,
     /// The designs of the grid, with scheduling.
     pub(super) schedule: Option<Schedule<N, M>>,
+    /// With model_following, the laws without integral action that drive the internal model.
+    model_laws: Option<Laws<N, M>>,
     /// ξ = ∫(θ − θr) dt, with integral action.
     integral: f64,
     /// The time of the present communication point.
@@ -35,6 +39,10 @@ pub struct LqrModel<S: SetSpec, const M: usize, const N: usize> {
     history: History<N, M>,
     /// With a delay and `predictor`, the linear model that predicts over it.
     predictor: Option<Predictor<N, M>>,
+    /// The plant parameters of the design.
+    params: Params<M>,
+    /// With `model_following`, the internal model (from the first step on).
+    internal: Option<InternalModel<N>>,
     /// Whether the reference is outside the schedule (warned once per excursion).
     outside: bool,
     set: PhantomData<S>,
@@ -72,8 +80,31 @@ fn grid(values: &Store) -> Grid {
     }
 }
 
-/// The design and schedule `values` call for.
-type Designs<const N: usize, const M: usize> = (Design<N, M>, Option<Schedule<N, M>>);
+/// A design at operating_angle and, with scheduling, the schedule.
+type Laws<const N: usize, const M: usize> = (Design<N, M>, Option<Schedule<N, M>>);
+
+/// What `values` call for: the laws, those of the internal model's loop (with
+/// model_following: the same without integral action) and the plant parameters.
+type Designs<const N: usize, const M: usize> = (Laws<N, M>, Option<Laws<N, M>>, Params<M>);
+
+/// The law at the reference of `laws`: the design's, or the schedule's there (with the
+/// design's holding excitations unless `feedforward`).
+fn law_of<const N: usize, const M: usize>(
+    (design, schedule): (&Design<N, M>, Option<&Schedule<N, M>>),
+    reference: Option<Reference>,
+    feedforward: bool,
+) -> Law<N, M> {
+    match (schedule, reference) {
+        (Some(schedule), Some(r)) => {
+            let mut law = schedule.at(r.angle);
+            if !feedforward {
+                law.u_op = design.linearization.u;
+            }
+            law
+        }
+        _ => Law::of(design),
+    }
+}
 
 /// The predictor `values` ask for: with `predictor` and a delay.
 fn predictor<const N: usize, const M: usize>(
@@ -109,9 +140,23 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             r: values.value(Stored::InputScale),
             muscle: std::array::from_fn(|i| values.value(Stored::InputWeight(i))),
         };
-        let angle = values.value(Stored::OperatingAngle);
         let integral = integral_weight(values);
-        let design = design_with::<N, M>(&params, angle, strategy(values), weights, integral)
+        let laws = Self::laws_for(&params, values, weights, integral)?;
+        let model = (integral.is_some() && flag(values, Control::ModelFollowing))
+            .then(|| Self::laws_for(&params, values, weights, None))
+            .transpose()?;
+        Ok((laws, model, params))
+    }
+
+    /// The design and schedule of `values` with the integral weight `integral`.
+    fn laws_for(
+        params: &Params<M>,
+        values: &Store,
+        weights: InputWeights<M>,
+        integral: Option<f64>,
+    ) -> Result<Laws<N, M>, String> {
+        let angle = values.value(Stored::OperatingAngle);
+        let design = design_with::<N, M>(params, angle, strategy(values), weights, integral)
             .map_err(|e| match e {
                 DesignError::OperatingPoint(_) => format!("operating_angle = {angle} rad: {e}"),
                 _ => e.to_string(),
@@ -119,7 +164,7 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
         let schedule = flag(values, Control::Scheduling)
             .then(|| {
                 let grid = grid(values);
-                Schedule::design(&params, strategy(values), weights, integral, grid).map_err(|e| {
+                Schedule::design(params, strategy(values), weights, integral, grid).map_err(|e| {
                     format!(
                         "schedule.min_angle = {}, schedule.max_angle = {}, schedule.points = {}: {e}",
                         grid.min, grid.max, grid.points
@@ -131,11 +176,15 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
     }
 
     fn designed(values: &Store) -> Self {
-        let (design, schedule) = Self::design_for(values).expect("the default design exists");
+        let ((design, schedule), model_laws, params) =
+            Self::design_for(values).expect("the default design exists");
         Self {
+            model_laws,
             store: values.clone(),
             designed_for: values.clone(),
             predictor: predictor(values, &design),
+            params,
+            internal: None,
             design,
             schedule,
             integral: 0.0,
@@ -193,34 +242,43 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
         })
     }
 
-    /// The law at the reference: the design's, or the schedule's there (with the design's
-    /// holding excitations unless feedforward).
+    /// The law at the reference.
     fn law(&self, reference: Option<Reference>) -> Law<N, M> {
-        match (&self.schedule, reference) {
-            (Some(schedule), Some(r)) => {
-                let mut law = schedule.at(r.angle);
-                if !flag(&self.designed_for, Control::Feedforward) {
-                    law.u_op = self.design.linearization.u;
-                }
-                law
-            }
-            _ => Law::of(&self.design),
-        }
+        let feedforward = flag(&self.designed_for, Control::Feedforward);
+        law_of(
+            (&self.design, self.schedule.as_ref()),
+            reference,
+            feedforward,
+        )
     }
 
-    /// The excitations now and the angle error the integral grows by.
+    /// With model_following, the law of the internal model's loop at the reference.
+    fn model_law(&self, reference: Option<Reference>) -> Option<Law<N, M>> {
+        let feedforward = flag(&self.designed_for, Control::Feedforward);
+        let (design, schedule) = self.model_laws.as_ref()?;
+        Some(law_of((design, schedule.as_ref()), reference, feedforward))
+    }
+
+    /// The excitations now, the estimated angle they act on and the law.
     fn command(&self) -> (Excitation<M>, f64, Law<N, M>) {
         let y = self.delayed_signals();
         let x = self.estimate(&y);
         let reference = self.reference();
         let law = self.law(reference);
         let limits = limits(&self.designed_for);
-        let mut command = law.excitation(&x, reference, self.integral, limits);
+        let mut command = match self.model_law(reference) {
+            // Before the first step the model is where the arm is.
+            Some(model_law) => {
+                let xm = self.internal.map_or(x, |m| m.x);
+                let um = model_law.excitation(&xm, reference, 0.0, limits).applied;
+                law.about(&x, (&xm, &um), self.integral, limits)
+            }
+            None => law.excitation(&x, reference, self.integral, limits),
+        };
         if !command.applied.iter().all(|u| u.is_finite()) {
             command.applied = self.saturated(&law, &y, reference, limits);
         }
-        let error = x[0] - law.target(reference)[0];
-        (command, error, law)
+        (command, x[0], law)
     }
 
     /// The law for signals so large that K (x̂ − x*) overflows: evaluated on the deviation
@@ -292,6 +350,26 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             | Source::Guard(_)
             | Source::Holding(_) => return None,
         })
+    }
+
+    /// With `model_following`, the internal model's angle now, the model then advanced to
+    /// `t_end` under its own law (started at the law's estimate at the first step); None
+    /// without.
+    fn internal_angle(&mut self, limits: Limits, t_end: f64) -> Result<Option<f64>, String> {
+        let reference = self.reference();
+        let Some(law) = self.model_law(reference) else {
+            return Ok(None);
+        };
+        let estimate = self.estimate(&self.delayed_signals());
+        let (params, time) = (&self.params, self.time);
+        let model = self
+            .internal
+            .get_or_insert_with(|| InternalModel::start(params, time, estimate));
+        let angle = model.x[0];
+        model
+            .advance(params, &law, reference, limits, (time, t_end))
+            .map_err(|e| format!("the internal model failed at t = {time} s: {e}"))?;
+        Ok(Some(angle))
     }
 
     /// Warns once when the reference leaves the schedule's range, and once when it returns.
@@ -370,8 +448,10 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
     }
 
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
-        (self.design, self.schedule) = Self::design_for(&self.store)?;
+        ((self.design, self.schedule), self.model_laws, self.params) =
+            Self::design_for(&self.store)?;
         self.designed_for = self.store.clone();
+        self.internal = None;
         self.predictor = predictor(&self.store, &self.design);
         self.integral = 0.0;
         self.time = start_time;
@@ -404,9 +484,14 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         let delay = setting(values, Control::FeedbackDelay);
         let integral = integral_weight(values).is_some();
         if integral || delay > 0.0 {
-            let (command, error, law) = self.command();
+            let (command, angle, law) = self.command();
             if integral {
                 let limits = limits(values);
+                let error = match self.internal_angle(limits, t_end) {
+                    Ok(Some(model_angle)) => angle - model_angle,
+                    Ok(None) => angle - law.target(self.reference())[0],
+                    Err(e) => return Err(StepFailure(e)),
+                };
                 // No bound on ξ beyond that: at a loaded arm's equilibrium the state
                 // feedback pulls against it, and ξ must outgrow any range the excitations
                 // alone would suggest (the Monte Carlo of docs/sweeps.md found 18 arms held
@@ -438,6 +523,10 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         self.designed_for.encode(&mut w);
         w.f64(self.integral).f64(self.time).u8(self.outside as u8);
         self.history.encode(&mut w);
+        match &self.internal {
+            None => w.u8(0),
+            Some(model) => w.u8(1).f64s(&model.x).u32(model.mode),
+        };
     }
 
     fn decode(bytes: &[u8], _initialized: bool) -> Result<Self, String> {
@@ -451,12 +540,22 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         let time = r.f64().map_err(field)?;
         let outside = r.u8().map_err(field)? != 0;
         let history = History::decode(&mut r).map_err(field)?;
+        let internal = match r.u8().map_err(field)? {
+            0 => None,
+            _ => Some(InternalModel {
+                x: r.f64s().map_err(field)?,
+                mode: r.u32().map_err(field)?,
+            }),
+        };
         r.finish().map_err(field)?;
         // The design is a function of its parameters: recompute it.
-        let (design, schedule) = Self::design_for(&designed_for)
+        let ((design, schedule), model_laws, params) = Self::design_for(&designed_for)
             .map_err(|e| format!("the saved design parameters admit no design: {e}"))?;
         Ok(Self {
+            model_laws,
             predictor: predictor(&designed_for, &design),
+            params,
+            internal,
             store,
             designed_for,
             design,

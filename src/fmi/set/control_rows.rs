@@ -63,6 +63,17 @@ pub fn control_rows(rows: &mut Rows, names: &[&str], state: impl Fn(usize) -> St
          integrating while every excitation it moves is held at u_min or u_max (anti-windup)",
         false,
     );
+    rows.boolean(
+        c(Control::ModelFollowing),
+        "model_following",
+        "With integral action, a two-degree-of-freedom design: the controller runs an internal \
+         model of the nominal loop (the plant's equations with the controller's parameters, \
+         started at the first signals, under the law without integral action: state xm, \
+         excitation um), acts about it, u = um − K (x̂ − xm) − Kξ ξ, and integrates θ − θm: \
+         an arm the model predicts responds as without integral action, and ξ gathers only \
+         what the model does not predict",
+        false,
+    );
     rows.parameter(
         c(Control::IntegralWeight),
         "integral_weight",

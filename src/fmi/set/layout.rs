@@ -2,7 +2,7 @@
 //! published value references and names (`u1`, `holding.u1`, `R1`); every other set gets the
 //! general layout of docs/muscle_sets.md ("FMU variables of a set"), with room for 24 muscles.
 
-use crate::fmi::rows::{Limb, MuscleQuantity, Physical, ScheduleEntry, Source, Stored};
+use crate::fmi::rows::{Control, Limb, MuscleQuantity, Physical, ScheduleEntry, Source, Stored};
 use crate::muscle_set::MuscleSet;
 
 /// The two layouts.
@@ -35,10 +35,25 @@ mod general {
     pub const MUSCLE_PARAMETER: u32 = 10000;
 }
 
-/// The controller's settings of issue 16 at 540 + their [`Control`] order, in both layouts.
-///
-/// [`Control`]: crate::fmi::rows::Control
-const CONTROL: u32 = 540;
+/// The controller's settings of issue 16, in both layouts.
+fn control_vr(c: Control) -> u32 {
+    match c {
+        Control::ReferenceAngle => 540,
+        Control::ReferenceVelocity => 541,
+        Control::Tracking => 542,
+        Control::IntegralAction => 543,
+        Control::IntegralWeight => 544,
+        Control::Scheduling => 545,
+        Control::ScheduleMin => 546,
+        Control::ScheduleMax => 547,
+        Control::SchedulePoints => 548,
+        Control::Feedforward => 549,
+        Control::FeedbackDelay => 550,
+        Control::Predictor => 551,
+        Control::ModelFollowing => 553,
+    }
+}
+
 const INTEGRAL: u32 = 552;
 /// Kξ of muscle i at 560 + i (0-based): room for 24 muscles.
 const INTEGRAL_GAIN: u32 = 560;
@@ -89,7 +104,7 @@ impl Layout {
             Source::Stored(Stored::MinExcitation) => Some(504),
             Source::Stored(Stored::MaxExcitation) => Some(505),
             Source::Stored(Stored::OperatingAngle) => Some(506),
-            Source::Stored(Stored::Control(c)) => Some(CONTROL + c as u32),
+            Source::Stored(Stored::Control(c)) => Some(control_vr(c)),
             Source::Integral => Some(INTEGRAL),
             Source::IntegralGain(i) => Some(INTEGRAL_GAIN + n(i)),
             Source::Schedule(j, entry) => Some(schedule_vr(j, entry)),
