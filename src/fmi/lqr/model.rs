@@ -259,10 +259,16 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
         Some(law_of((design, schedule.as_ref()), reference, feedforward))
     }
 
-    /// The excitations now, the estimated angle they act on and the law.
+    /// The excitations now, the measured angle (of the delayed signals, not predicted: a
+    /// model's prediction is biased for an arm unlike it, and the integral would null the
+    /// bias rather than the error) and the law.
     fn command(&self) -> (Excitation<M>, f64, Law<N, M>) {
         let y = self.delayed_signals();
         let x = self.estimate(&y);
+        let measured = match self.predictor {
+            Some(_) => self.design.reconstruct(&y)[0],
+            None => x[0],
+        };
         let reference = self.reference();
         let law = self.law(reference);
         let limits = limits(&self.designed_for);
@@ -278,7 +284,7 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
         if !command.applied.iter().all(|u| u.is_finite()) {
             command.applied = self.saturated(&law, &y, reference, limits);
         }
-        (command, x[0], law)
+        (command, measured, law)
     }
 
     /// The law for signals so large that K (x̂ − x*) overflows: evaluated on the deviation
