@@ -48,8 +48,9 @@ def test_the_loop_returns_inside_the_predicted_margin_and_not_past_it(plant_fmu,
 
 def test_the_predictor_holds_the_posture_with_50_ms_that_the_plain_law_does_not(plant_fmu, lqr_fmu):
     """50 ms is almost six times full_state's margin: without the predictor the loop rings in a
-    limit cycle of ±60° (measured); with it it settles from the full perturbation inside the
-    2 % band well within the run (measured 0.63 s of 6 s)."""
+    limit cycle of ±64° (measured); with it it settles from the full perturbation into the 2 %
+    band in 0.63 s (measured; 0.13 s without delay), the bound leaving room for a change of
+    the plant's solver, not for a loop that rings."""
     parameters = {"strategy": STRATEGY, "r": R, "feedback_delay": delay_study.DESIGN_DELAY}
     with_predictor = delay_study.closed_loop(str(plant_fmu), str(lqr_fmu), {**parameters, "predictor": True})
     result = delay_study.metrics(with_predictor)
