@@ -1,5 +1,5 @@
 """The feedback delay in the FMU closed loop against the linear prediction, and the predictor
-(issue 16, item 4; xtask/python/delay_study.py, docs/control_delay.md).
+(issue 16, item 4; xtask/python/delay_study.py, docs/control.md ("Reflex delay")).
 
 The prediction is the sampled linear loop lifted over the delay (``delay_study.LinearLoop``,
 this repository's Python lift, itself checked against the Rust one in test_delay_model.py)

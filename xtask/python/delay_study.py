@@ -4,7 +4,7 @@ prediction (``cargo xtask delay-margins``), and designs that hold the posture wi
 
 Usage: delay_study.py PLANT_FMU LQR_FMU --linearization LIN.json --margins MARGINS.json
 [--margins-2ms MARGINS2.json] [--figure-dir DIR] [--out RESULTS.json] prints the markdown
-tables of docs/control_delay.md. LIN.json is ``cargo xtask linearization``'s (A, B at the
+tables of docs/control.md ("Reflex delay"). LIN.json is ``cargo xtask linearization``'s (A, B at the
 nominal operating point θ = 0), MARGINS.json ``cargo xtask delay-margins``'s.
 
 The master (``closed_loop``) is the one of reaching.py: every communication point t_k = k h

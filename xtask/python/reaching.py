@@ -286,19 +286,29 @@ class Design:
 
     strategy: str
     r: float
+    #: The LQI weight of the integral variants (None: the controller's default).
+    integral_weight: float | None = None
 
     @property
     def name(self) -> str:
         return f"{self.strategy}, r = {self.r:g}"
 
     @property
+    def weights(self) -> dict:
+        """The controller parameters beside the strategy."""
+        extra = {} if self.integral_weight is None else {"integral_weight": self.integral_weight}
+        return {"r": self.r, **extra}
+
+    @property
     def controller(self) -> dict:
-        return {"strategy": self.strategy, "r": self.r}
+        return {"strategy": self.strategy, **self.weights}
 
 
 #: The thesis's design (the controller's defaults) and the one found to meet the targets:
-#: joint-position weight, r a thousand times smaller (docs/control.md, "Reaching").
-DESIGNS = (Design("full_state", 0.01), Design("joint_position", 1e-5))
+#: joint-position weight, r a thousand times smaller, and an integral weight of 10: with the
+#: default 1000 (chosen for the full-state Monte Carlo) its stiff loop with a 2 kg point mass
+#: on the hand rings at the excitation limits (docs/control.md, "Reaching").
+DESIGNS = (Design("full_state", 0.01), Design("joint_position", 1e-5, 10.0))
 #: The variants of each table: the four designs, and loaded versions of the scheduled ones
 #: (the 2 kg as the thesis's (4.15) takes a hand mass, gravity only, and as a point mass that
 #: also adds its inertia).
@@ -325,7 +335,7 @@ def run_all(plant_path: str, lqr_path: str, designs=DESIGNS, variants=TABLE_VARI
                 for geometry in GEOMETRIES:
                     columns = reach(
                         plant_path, lqr_path, movement, variant, geometry,
-                        design.strategy, {"r": design.r},
+                        design.strategy, design.weights,
                     )
                     runs.append({
                         "design": design, "movement": movement, "variant": variant,
