@@ -3,6 +3,7 @@
 //! generic over the muscle set), and the thesis's forearm, `forearm_lqr`, whose value
 //! references are published: never renumber one, only add new ones.
 
+mod design;
 mod history;
 pub mod model;
 #[cfg(test)]

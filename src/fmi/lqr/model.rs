@@ -2,15 +2,18 @@
 //! or a [`Schedule`] of designs, and the controller's state: the angle error's integral and
 //! the past signals of a feedback delay.
 
+use super::design::{
+    Laws, designs, flag, integral_weight, law_of, limits, predictor, setting, strategy,
+};
 use super::history::{History, Sample};
 use crate::codec::{Reader, Writer};
 use crate::control::internal_model::InternalModel;
 use crate::control::law::{Excitation, Law, Reference};
-use crate::control::lqr::{Design, DesignError, InputWeights, Limits, Strategy, design_with};
+use crate::control::lqr::{Design, Limits};
 use crate::control::predictor::Predictor;
-use crate::control::schedule::{Grid, Schedule};
+use crate::control::schedule::Schedule;
 use crate::fmi::description::Description;
-use crate::fmi::parameters::{self, choice};
+use crate::fmi::parameters;
 use crate::fmi::rows::{Control, ScheduleEntry, Source, Stored, Table};
 use crate::fmi::set::SetSpec;
 use crate::fmi::store::Store;
@@ -48,136 +51,14 @@ pub struct LqrModel<S: SetSpec, const M: usize, const N: usize> {
     set: PhantomData<S>,
 }
 
-fn strategy(values: &Store) -> Strategy {
-    choice(values, Stored::Strategy)
-}
-
-fn limits(values: &Store) -> Limits {
-    Limits {
-        min: values.value(Stored::MinExcitation),
-        max: values.value(Stored::MaxExcitation),
-    }
-}
-
-fn flag(values: &Store, c: Control) -> bool {
-    values.value(Stored::Control(c)) != 0.0
-}
-
-fn setting(values: &Store, c: Control) -> f64 {
-    values.value(Stored::Control(c))
-}
-
-/// The integral weight when `values` ask for integral action.
-fn integral_weight(values: &Store) -> Option<f64> {
-    flag(values, Control::IntegralAction).then(|| setting(values, Control::IntegralWeight))
-}
-
-fn grid(values: &Store) -> Grid {
-    Grid {
-        min: setting(values, Control::ScheduleMin),
-        max: setting(values, Control::ScheduleMax),
-        points: setting(values, Control::SchedulePoints) as usize,
-    }
-}
-
-/// A design at operating_angle and, with scheduling, the schedule.
-type Laws<const N: usize, const M: usize> = (Design<N, M>, Option<Schedule<N, M>>);
-
-/// What `values` call for: the laws, those of the internal model's loop (with
-/// model_following: the same without integral action) and the plant parameters.
-type Designs<const N: usize, const M: usize> = (Laws<N, M>, Option<Laws<N, M>>, Params<M>);
-
-/// The law at the reference of `laws`: the design's, or the schedule's there (with the
-/// design's holding excitations unless `feedforward`).
-fn law_of<const N: usize, const M: usize>(
-    (design, schedule): (&Design<N, M>, Option<&Schedule<N, M>>),
-    reference: Option<Reference>,
-    feedforward: bool,
-) -> Law<N, M> {
-    match (schedule, reference) {
-        (Some(schedule), Some(r)) => {
-            let mut law = schedule.at(r.angle);
-            if !feedforward {
-                law.u_op = design.linearization.u;
-            }
-            law
-        }
-        _ => Law::of(design),
-    }
-}
-
-/// The predictor `values` ask for: with `predictor` and a delay.
-fn predictor<const N: usize, const M: usize>(
-    values: &Store,
-    design: &Design<N, M>,
-) -> Option<Predictor<N, M>> {
-    (flag(values, Control::Predictor) && setting(values, Control::FeedbackDelay) > 0.0)
-        .then(|| Predictor::new(&design.linearization))
-}
-
 impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
     fn table() -> &'static Table {
         &S::tables().expect("instantiation checked the set").lqr
     }
 
-    /// The design and schedule `values` call for; the error names the parameters at fault.
-    fn design_for(values: &Store) -> Result<Designs<N, M>, String> {
-        let params = parameters::params(values, &parameters::template::<S, M>());
-        params.validate().map_err(|e| e.to_string())?;
-        let limits = limits(values);
-        // A NaN bound fails too (f64::clamp panics on it).
-        if limits
-            .min
-            .partial_cmp(&limits.max)
-            .is_none_or(|o| o.is_gt())
-        {
-            return Err(format!(
-                "u_min = {} is above u_max = {}",
-                limits.min, limits.max
-            ));
-        }
-        let weights = InputWeights {
-            r: values.value(Stored::InputScale),
-            muscle: std::array::from_fn(|i| values.value(Stored::InputWeight(i))),
-        };
-        let integral = integral_weight(values);
-        let laws = Self::laws_for(&params, values, weights, integral)?;
-        let model = (integral.is_some() && flag(values, Control::ModelFollowing))
-            .then(|| Self::laws_for(&params, values, weights, None))
-            .transpose()?;
-        Ok((laws, model, params))
-    }
-
-    /// The design and schedule of `values` with the integral weight `integral`.
-    fn laws_for(
-        params: &Params<M>,
-        values: &Store,
-        weights: InputWeights<M>,
-        integral: Option<f64>,
-    ) -> Result<Laws<N, M>, String> {
-        let angle = values.value(Stored::OperatingAngle);
-        let design = design_with::<N, M>(params, angle, strategy(values), weights, integral)
-            .map_err(|e| match e {
-                DesignError::OperatingPoint(_) => format!("operating_angle = {angle} rad: {e}"),
-                _ => e.to_string(),
-            })?;
-        let schedule = flag(values, Control::Scheduling)
-            .then(|| {
-                let grid = grid(values);
-                Schedule::design(params, strategy(values), weights, integral, grid).map_err(|e| {
-                    format!(
-                        "schedule.min_angle = {}, schedule.max_angle = {}, schedule.points = {}: {e}",
-                        grid.min, grid.max, grid.points
-                    )
-                })
-            })
-            .transpose()?;
-        Ok((design, schedule))
-    }
-
     fn designed(values: &Store) -> Self {
         let ((design, schedule), model_laws, params) =
-            Self::design_for(values).expect("the default design exists");
+            designs::<S, M, N>(values).expect("the default design exists");
         Self {
             model_laws,
             store: values.clone(),
@@ -455,7 +336,7 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
 
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
         ((self.design, self.schedule), self.model_laws, self.params) =
-            Self::design_for(&self.store)?;
+            designs::<S, M, N>(&self.store)?;
         self.designed_for = self.store.clone();
         self.internal = None;
         self.predictor = predictor(&self.store, &self.design);
@@ -555,7 +436,7 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         };
         r.finish().map_err(field)?;
         // The design is a function of its parameters: recompute it.
-        let ((design, schedule), model_laws, params) = Self::design_for(&designed_for)
+        let ((design, schedule), model_laws, params) = designs::<S, M, N>(&designed_for)
             .map_err(|e| format!("the saved design parameters admit no design: {e}"))?;
         Ok(Self {
             model_laws,
