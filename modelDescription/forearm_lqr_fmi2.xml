@@ -287,10 +287,10 @@
     <ScalarVariable name="integral_action" valueReference="543" description="Integral action (LQI): the angle error's integral ξ = ∫(θ − θr) dt is a controller state, fed back with the gains K_integral of the augmented design; it stops integrating while every excitation it moves is held at u_min or u_max (anti-windup)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="integral_weight" valueReference="544" description="Weight of ξ in the LQI cost relative to the strategy's weight of θ: Q_ξ = integral_weight·Q(1,1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integral_weight" valueReference="544" description="Weight of ξ in the LQI cost relative to the strategy's weight of θ: Q_ξ = integral_weight·Q(1,1), &gt; 0" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="IntegralWeight" min="0.0" max="1000000.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="scheduling" valueReference="545" description="Gain scheduling: the operating point, the holding excitations and the gains follow reference.angle, interpolated (cubic spline) between the designs of schedule.points angles from schedule.min_angle to schedule.max_angle, made at initialization" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scheduling" valueReference="545" description="Gain scheduling: the operating point, the holding excitations and the gains follow reference.angle, interpolated (cubic spline) between the designs of schedule.points angles from schedule.min_angle to schedule.max_angle, made at initialization (for the plant's parameters and geometry: set them on the controller too)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="schedule.min_angle" valueReference="546" description="First angle of the schedule's grid (the nominal forearm has operating points over [-1.004, 1.707] rad, [-0.945, 1.691] rad with geometry = consistent)" causality="parameter" variability="fixed" initial="exact">

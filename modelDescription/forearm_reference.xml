@@ -38,7 +38,7 @@
     <Float64 name="start_angle" valueReference="100" description="Angle the movement starts from at rest (θ = 0: the forearm horizontal)" causality="parameter" variability="fixed" initial="exact" declaredType="Angle" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     <Float64 name="target_angle" valueReference="101" description="Angle the movement ends at, at rest (default −π/4: elbow flexion from 90° to 135°)" causality="parameter" variability="fixed" initial="exact" declaredType="Angle" min="-3.141592653589793" max="3.141592653589793" start="-0.7853981633974483"/>
     <Float64 name="start_time" valueReference="102" description="Time the movement starts; before it the reference rests at start_angle" causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0"/>
-    <Float64 name="duration" valueReference="103" description="Duration of the movement, &gt; 0; after start_time + duration the reference rests at target_angle" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" start="0.5"/>
+    <Float64 name="duration" valueReference="103" description="Duration of the movement, at least 1 ms; after start_time + duration the reference rests at target_angle" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" start="0.5"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies="0" dependenciesKind="dependent"/>

@@ -60,7 +60,7 @@
     <ScalarVariable name="start_time" valueReference="102" description="Time the movement starts; before it the reference rests at start_angle" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="duration" valueReference="103" description="Duration of the movement, &gt; 0; after start_time + duration the reference rests at target_angle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="duration" valueReference="103" description="Duration of the movement, at least 1 ms; after start_time + duration the reference rests at target_angle" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" min="0.0" start="0.5"/>
     </ScalarVariable>
   </ModelVariables>

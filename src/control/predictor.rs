@@ -1,7 +1,9 @@
 //! A model-based predictor over a feedback delay: the present state from the state of d ago
 //! and the excitations sent since, by the linear model ż = A z + B v (z = x − xn, v = u − un)
 //! with each excitation held over its communication interval, as the master applies it:
-//! z ← Φ(Δ) z + Γ(Δ) v per interval of length Δ ([`super::delay::discretize`]).
+//! z ← Φ(Δ) z + Γ(Δ) v per interval of length Δ ([`super::delay::discretize`]). The
+//! deviations are taken about the equilibrium the law holds now (a scheduled one moves with
+//! the reference), with the A and B of the design's.
 
 use super::delay::discretize;
 use super::linearize::Linearization;
@@ -12,8 +14,6 @@ use nalgebra::{DMatrix, SMatrix, SVector};
 pub struct Predictor<const N: usize, const M: usize> {
     a: DMatrix<f64>,
     b: DMatrix<f64>,
-    x_op: [f64; N],
-    u_op: [f64; M],
     /// (Δ, Φ(Δ), Γ(Δ)) of the communication step, formed once.
     step: Option<(f64, SMatrix<f64, N, N>, SMatrix<f64, N, M>)>,
 }
@@ -23,8 +23,6 @@ impl<const N: usize, const M: usize> Predictor<N, M> {
         Self {
             a: DMatrix::from_column_slice(N, N, lin.a.as_slice()),
             b: DMatrix::from_column_slice(N, M, lin.b.as_slice()),
-            x_op: lin.x,
-            u_op: lin.u,
             step: None,
         }
     }
@@ -55,22 +53,23 @@ impl<const N: usize, const M: usize> Predictor<N, M> {
     }
 
     /// The state after `segments` (each a duration and the excitation held over it) from
-    /// the state `x`.
+    /// the state `x`, the deviations taken about the equilibrium `(x_op, u_op)`.
     pub fn predict(
         &self,
         x: &[f64; N],
+        (x_op, u_op): (&[f64; N], &[f64; M]),
         segments: impl Iterator<Item = (f64, [f64; M])>,
     ) -> [f64; N] {
-        let mut z = SVector::from(*x) - SVector::from(self.x_op);
+        let mut z = SVector::from(*x) - SVector::from(*x_op);
         for (dt, u) in segments {
             if dt <= 0.0 {
                 continue;
             }
             let (phi, gamma) = self.sampled(dt);
-            let v = SVector::from(u) - SVector::from(self.u_op);
+            let v = SVector::from(u) - SVector::from(*u_op);
             z = phi * z + gamma * v;
         }
-        (z + SVector::from(self.x_op)).into()
+        (z + SVector::from(*x_op)).into()
     }
 }
 
@@ -95,7 +94,7 @@ mod tests {
             .map(|k| (0.001, [lin.u[0] + 0.01 * (k as f64).sin(), 0.02]))
             .chain(std::iter::once((0.0004, [0.1, 0.0])))
             .collect();
-        let predicted = predictor.predict(&x, segments.iter().copied());
+        let predicted = predictor.predict(&x, (&lin.x, &lin.u), segments.iter().copied());
         let mut z = SVector::from(x) - SVector::from(lin.x);
         for (dt, u) in &segments {
             let v = SVector::from(*u) - SVector::from(lin.u);

@@ -251,3 +251,25 @@ def test_model_following_integral_action_leaves_a_nominal_arm_as_it_was(new_inst
     loaded, _ = loop(new_instance, {"hand_mass": 2.0}, {**lqi, "model_following": True}, 3.0)
     print(f"θ(3 s) with 2 kg: {math.degrees(loaded[-1]):.2e}°")
     assert abs(math.degrees(loaded[-1])) < 0.01
+
+
+def test_the_predictor_holds_a_scheduled_posture_it_did_not_design_for(new_instance):
+    """Scheduled at −π/4 with 50 ms of delay: the predictor predicts about the schedule's
+    equilibrium there, not operating_angle's (it was 9.8° off before, the review found)."""
+    angle = -math.pi / 4
+    geometry = {"geometry": "consistent"}
+    plant, controller = new_instance("plant"), new_instance("lqr")
+    controller.initialize({**geometry, "scheduling": True, "feedback_delay": 0.05, "predictor": True})
+    plant.initialize({**geometry, "initialization": "equilibrium", "initial.elbow.angle": angle})
+    y_vrs, u_vrs = plant.vrs(SENSORS), plant.vrs(EXCITATIONS)
+    in_vrs, out_vrs = controller.vrs(SENSORS), controller.vrs(EXCITATIONS)
+    for k in range(2000):
+        t = k * STEP
+        controller.set_floats(in_vrs, plant.get_floats(y_vrs))
+        controller.set({"reference.angle": angle})
+        plant.set_floats(u_vrs, controller.get_floats(out_vrs))
+        plant.fmu.doStep(t, STEP)
+        controller.fmu.doStep(t, STEP)
+    error = math.degrees(plant.get(["elbow.angle"])[0] - angle)
+    print(f"θ − θr after 2 s: {error:.2e}°")
+    assert abs(error) < 0.05

@@ -98,13 +98,14 @@ def test_a_negative_or_nan_duration_is_refused_when_set(new_reference, version, 
 
 
 @pytest.mark.parametrize("version", VERSIONS)
-def test_a_zero_duration_fails_initialisation_naming_it(new_reference, version):
+@pytest.mark.parametrize("duration", [0.0, 1e-300])
+def test_a_duration_under_a_millisecond_fails_initialisation_naming_it(new_reference, version, duration):
     reference = new_reference(version)
-    reference.set({"duration": 0.0})
+    reference.set({"duration": duration})
     reference.enter_initialization_mode()
     with pytest.raises(FMICallException):
         reference.fmu.exitInitializationMode()
-    assert reference.logged("duration = 0 s: a movement needs a positive duration"), reference.messages
+    assert reference.logged(f"duration = {duration:g} s: a movement needs at least 0.001 s"), reference.messages
 
 
 @pytest.mark.parametrize("version", VERSIONS)

@@ -63,6 +63,26 @@ impl<const N: usize, const M: usize> History<N, M> {
         *now
     }
 
+    /// Why the samples cannot be a history up to `time`: a value not finite, or times that
+    /// do not ascend to at most `time`.
+    pub fn check(&self, time: f64) -> Result<(), String> {
+        let mut last = f64::NEG_INFINITY;
+        for s in &self.samples {
+            let finite = s.signals.iter().chain(&s.excitation).all(|v| v.is_finite());
+            if !(finite && s.time.is_finite()) {
+                return Err(format!("a past sample at t = {} s is not finite", s.time));
+            }
+            if s.time < last || s.time > time {
+                return Err(format!(
+                    "past samples at t = {last} s and {} s are out of order (now {time} s)",
+                    s.time
+                ));
+            }
+            last = s.time;
+        }
+        Ok(())
+    }
+
     pub fn encode(&self, w: &mut Writer) {
         w.u32(u32::try_from(self.samples.len()).expect("a short history"));
         for s in &self.samples {

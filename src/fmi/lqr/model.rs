@@ -103,7 +103,16 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             let end = samples.get(k + 1).map_or(self.time, |next| next.time);
             (end.min(self.time) - s.time.max(since), s.excitation)
         });
-        predictor.predict(&x, segments)
+        // About the equilibrium held now: the schedule's at the reference (its own holding
+        // excitations, whatever the feedforward), or the design's.
+        let point = match (&self.schedule, self.reference()) {
+            (Some(schedule), Some(r)) => {
+                let law = schedule.at(r.angle);
+                (law.x_op, law.u_op)
+            }
+            _ => (self.design.linearization.x, self.design.linearization.u),
+        };
+        predictor.predict(&x, (&point.0, &point.1), segments)
     }
 
     /// The reference the law follows, clamped into the schedule; None to hold the design.
@@ -259,7 +268,7 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
         Ok(Some(angle))
     }
 
-    /// Warns once when the reference leaves the schedule's range, and once when it returns.
+    /// Warns once when the reference leaves the schedule's range, and logs its return.
     fn watch_reference(&mut self, log: &dyn Log) {
         let Some(schedule) = &self.schedule else {
             return;
@@ -275,6 +284,14 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
                      rad at t = {} s: the law of {} rad is used until it returns",
                     self.time,
                     angle.clamp(low, high)
+                ),
+            );
+        } else if !outside && self.outside {
+            log.log(
+                Category::Events,
+                &format!(
+                    "reference.angle = {angle} rad is back inside the schedule at t = {} s",
+                    self.time
                 ),
             );
         }
@@ -399,8 +416,8 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
                 self.history.record(sample, delay);
             }
         }
-        self.time = t_end;
         self.watch_reference(log);
+        self.time = t_end;
         Ok(())
     }
 
@@ -435,6 +452,20 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
             }),
         };
         r.finish().map_err(field)?;
+        if !(integral.is_finite() && time.is_finite()) {
+            return Err(malformed(format!(
+                "ξ = {integral} rad·s and t = {time} s must be finite"
+            )));
+        }
+        history.check(time).map_err(malformed)?;
+        if let Some(model) = &internal
+            && !(model.x.iter().all(|v| v.is_finite()) && model.mode < 1 << M)
+        {
+            return Err(malformed(format!(
+                "the internal model's state {:?} in mode {} is not one",
+                model.x, model.mode
+            )));
+        }
         // The design is a function of its parameters: recompute it.
         let ((design, schedule), model_laws, params) = designs::<S, M, N>(&designed_for)
             .map_err(|e| format!("the saved design parameters admit no design: {e}"))?;

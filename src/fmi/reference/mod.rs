@@ -132,8 +132,8 @@ static VARIABLES: [Variable; 8] = [
     float(
         "duration",
         PARAMETERS + 3,
-        "Duration of the movement, > 0; after start_time + duration the reference rests at \
-         target_angle",
+        "Duration of the movement, at least 1 ms; after start_time + duration the reference \
+         rests at target_angle",
         PARAMETER,
         &q::TIME,
         Some(0.5),

@@ -22,6 +22,9 @@ pub struct ReferenceModel {
 }
 
 /// The movement `parameters` describe; the error names the parameter at fault.
+/// The shortest movement (s).
+const MIN_DURATION: f64 = 1e-3;
+
 fn movement([from, to, start, duration]: Parameters) -> Result<MinimumJerk, String> {
     let names = ["start_angle", "target_angle", "start_time", "duration"];
     if let Some((name, value)) = names
@@ -31,9 +34,11 @@ fn movement([from, to, start, duration]: Parameters) -> Result<MinimumJerk, Stri
     {
         return Err(format!("{name} = {value} is not finite"));
     }
-    if duration <= 0.0 {
+    // Shorter, and the velocity and acceleration (∝ 1/duration, 1/duration²) lose their
+    // digits: at 1e-300 s the acceleration is ∞ · 0.
+    if duration < MIN_DURATION {
         return Err(format!(
-            "duration = {duration} s: a movement needs a positive duration"
+            "duration = {duration} s: a movement needs at least {MIN_DURATION} s"
         ));
     }
     Ok(MinimumJerk {

@@ -14,7 +14,8 @@ pub const INTEGRAL_WEIGHT: f64 = 1000.0;
 pub const MAX_DELAY: f64 = 0.2;
 
 /// How many grid points the calculated parameters have room for with `m` muscles: 48, or
-/// fewer for a large set, so that the grid adds at most about 3000 variables.
+/// fewer for a large set, so that the grid adds about 3000 variables (but never fewer than
+/// 8 points: 15 000 variables for 24 muscles).
 pub fn schedule_room(m: usize) -> usize {
     let n = 2 + 3 * m;
     let per_point = 1 + n + 2 * m + m * n;
@@ -78,7 +79,7 @@ pub fn control_rows(rows: &mut Rows, names: &[&str], state: impl Fn(usize) -> St
         c(Control::IntegralWeight),
         "integral_weight",
         "Weight of ξ in the LQI cost relative to the strategy's weight of θ: Q_ξ = \
-         integral_weight·Q(1,1)",
+         integral_weight·Q(1,1), > 0",
         &q::INTEGRAL_WEIGHT,
         INTEGRAL_WEIGHT,
         (0.0, 1e6),
@@ -88,7 +89,8 @@ pub fn control_rows(rows: &mut Rows, names: &[&str], state: impl Fn(usize) -> St
         "scheduling",
         "Gain scheduling: the operating point, the holding excitations and the gains follow \
          reference.angle, interpolated (cubic spline) between the designs of schedule.points \
-         angles from schedule.min_angle to schedule.max_angle, made at initialization",
+         angles from schedule.min_angle to schedule.max_angle, made at initialization (for the \
+         plant's parameters and geometry: set them on the controller too)",
         false,
     );
     rows.parameter(
