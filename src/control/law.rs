@@ -56,14 +56,7 @@ impl<const N: usize, const M: usize> Law<N, M> {
         integral: f64,
         limits: Limits,
     ) -> Excitation<M> {
-        let z = SVector::from(*x) - SVector::from(self.target(reference));
-        let v = self.gain * z;
-        let unsaturated: [f64; M] =
-            std::array::from_fn(|i| self.u_op[i] - v[i] - self.integral_gain[i] * integral);
-        Excitation {
-            applied: unsaturated.map(|u| u.clamp(limits.min, limits.max)),
-            unsaturated,
-        }
+        self.about(x, (&self.target(reference), &self.u_op), integral, limits)
     }
 
     /// u = um − K (x − xm) − Kξ ξ: the law about a model's state xm and excitation um (the
