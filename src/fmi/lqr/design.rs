@@ -23,7 +23,7 @@ pub(super) fn limits(values: &Store) -> Limits {
 }
 
 pub(super) fn flag(values: &Store, c: Control) -> bool {
-    values.value(Stored::Control(c)) != 0.0
+    values.flag(Stored::Control(c))
 }
 
 pub(super) fn setting(values: &Store, c: Control) -> f64 {

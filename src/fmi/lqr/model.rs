@@ -98,10 +98,12 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             return x;
         };
         let since = self.time - setting(&self.designed_for, Control::FeedbackDelay);
-        let samples: Vec<&Sample<N, M>> = self.history.samples().collect();
-        let segments = samples.iter().enumerate().map(|(k, s)| {
-            let end = samples.get(k + 1).map_or(self.time, |next| next.time);
-            (end.min(self.time) - s.time.max(since), s.excitation)
+        let now = self.time;
+        let mut samples = self.history.samples().peekable();
+        let segments = std::iter::from_fn(move || {
+            let s = samples.next()?;
+            let end = samples.peek().map_or(now, |next| next.time);
+            Some((end.min(now) - s.time.max(since), s.excitation))
         });
         // About the equilibrium held now: the schedule's at the reference (its own holding
         // excitations, whatever the feedforward), or the design's.
