@@ -502,9 +502,14 @@ mod tests {
             })
     }
 
+    /// The largest library allowed: the controller, 1.07 MB on x86_64 Windows and Linux since
+    /// it carries the plant's equations and integrator for its internal model, the
+    /// predictor's matrix exponential and the schedule (issue 16); the plant 0.87 MB.
+    const MAX_LIBRARY_BYTES: usize = 1_500_000;
+
     /// The libraries of every platform in every distributable FMU: the right object format
-    /// and architecture, stripped to at most 1 MB, exporting exactly the standard's
-    /// functions, on Linux no glibc symbol newer than 2.17, on arm64 macOS a signature that
+    /// and architecture, stripped to at most [`MAX_LIBRARY_BYTES`], exporting exactly the
+    /// standard's functions, on Linux no glibc symbol newer than 2.17, on arm64 macOS a signature that
     /// matches. Ignored by the plain test
     /// run: `cargo xtask test` builds target/fmu-dist/ first and then runs it; without
     /// target/fmu-dist/ it fails.
@@ -551,7 +556,11 @@ mod tests {
                     assert_eq!(library.format, target.format, "{what}");
                     assert_eq!(library.architecture, target.architecture, "{what}");
                     assert!(library.stripped, "{what}: not stripped");
-                    assert!(data.len() <= 1_000_000, "{what}: {} bytes", data.len());
+                    assert!(
+                        data.len() <= MAX_LIBRARY_BYTES,
+                        "{what}: {} bytes",
+                        data.len()
+                    );
                     assert_eq!(library.exports, expected, "{what}: exports");
                     if (target.format, target.architecture)
                         == (BinaryFormat::MachO, Architecture::Aarch64)
