@@ -509,10 +509,9 @@ mod tests {
 
     /// The libraries of every platform in every distributable FMU: the right object format
     /// and architecture, stripped to at most [`MAX_LIBRARY_BYTES`], exporting exactly the
-    /// standard's functions, on Linux no glibc symbol newer than 2.17, on arm64 macOS a signature that
-    /// matches. Ignored by the plain test
-    /// run: `cargo xtask test` builds target/fmu-dist/ first and then runs it; without
-    /// target/fmu-dist/ it fails.
+    /// standard's functions, on Linux no glibc symbol newer than 2.17, on arm64 macOS a
+    /// signature that matches. Ignored by the plain test run: `cargo xtask test` builds
+    /// target/fmu-dist/ first and then runs it; without target/fmu-dist/ it fails.
     #[test]
     #[ignore = "needs target/fmu-dist/ from cargo xtask dist (cargo xtask test runs both)"]
     fn every_platform_library_is_small_and_exports_only_the_fmi_functions() {
