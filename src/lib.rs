@@ -18,6 +18,7 @@ pub mod geometry;
 pub mod integrator;
 pub mod joint;
 pub mod limb;
+pub mod movement;
 pub mod muscle;
 pub mod muscle_set;
 pub mod operating_point;
