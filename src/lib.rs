@@ -24,6 +24,7 @@ pub mod muscle_set;
 pub mod operating_point;
 pub mod params;
 pub mod physiology;
+pub mod planning;
 pub mod plant;
 pub mod scenario;
 pub mod seconds;

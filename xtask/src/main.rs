@@ -9,6 +9,7 @@ mod erratum;
 mod figures;
 mod fmu;
 mod master;
+mod optimize;
 mod peers;
 mod reproduction;
 mod ssp;
@@ -113,6 +114,9 @@ enum Task {
     /// forearm_loop_fmi3.ssp (FMI 3), with the connections and the perturbed start, and
     /// forearm_reach.ssp, forearm_reach_fmi3.ssp: the reach driven by forearm_reference.
     Ssp,
+    /// Plan a movement between rest postures by direct collocation (IPOPT): the plan file
+    /// (CSV in the plant's names), a JSON summary with the open-loop replay check, and a plot.
+    Optimize(optimize::OptimizeArgs),
     /// A, B, C, the operating point and K of each strategy, as JSON.
     Linearization {
         #[arg(long)]
@@ -233,6 +237,7 @@ fn main() -> ExitCode {
             out,
         } => master::run(&strategy, duration, step, fmus.as_deref(), &out),
         Task::Ssp => ssp::write_all().map(|_| ()),
+        Task::Optimize(args) => optimize::run(&args),
         Task::Linearization { out } => control::linearization(&out),
         Task::DelayMargins {
             step,

@@ -1,0 +1,334 @@
+//! Planning a movement: the collocation NLP solved by IPOPT from a guess, its solution read
+//! back as a [`Movement`].
+
+use super::ipopt::{self, Nlp, Options, status_name};
+use super::problem::Problem;
+use super::replay::physical;
+use super::transcription::{COMPLEMENTARITY_WEIGHT, Transcription};
+use crate::control::linearize::state_vector;
+use crate::movement::Movement;
+use crate::operating_point::{OperatingPointError, operating_point};
+use crate::params::{InvalidValue, Params};
+use crate::trajectory::MinimumJerk;
+use thiserror::Error;
+
+/// IPOPT's iteration limit: the reaches converge in a few hundred.
+const MAX_ITERATIONS: i32 = 3000;
+/// The largest (Ft/Fo)(σ/σ_nominal) a plan may keep: a slack rate of 1 % of σ_nominal at a
+/// force of 1e-7 Fo.
+const COMPLEMENTARITY_TOLERANCE: f64 = 1e-9;
+/// The smallest Ft/Fo at which a tendon of the taut optimum counts as off its bound.
+const TAUT_MARGIN: f64 = 1e-6;
+/// Where raising ρ stops: beyond it the scaled problem's conditioning goes.
+const MAX_COMPLEMENTARITY_WEIGHT: f64 = 1e7;
+
+/// A solved plan.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan<const M: usize> {
+    pub problem: Problem,
+    pub movement: Movement<M>,
+    /// The cost J at the optimum.
+    pub objective: f64,
+    pub iterations: u32,
+    /// IPOPT's ApplicationReturnStatus name.
+    pub status: &'static str,
+    /// Wall time of the NLP solve in s.
+    pub solve_seconds: f64,
+    /// The largest (Ft/Fo)(σ/σ_nominal) at the optimum.
+    pub complementarity: f64,
+    /// The slack rate σ (N/s) of each muscle at each collocation point.
+    pub slack_rate: Vec<[f64; M]>,
+    /// IPOPT's `hessian_approximation`: exact, or limited-memory with a jerk cost.
+    pub hessian: &'static str,
+}
+
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlanError {
+    #[error(transparent)]
+    Invalid(#[from] InvalidValue),
+    #[error("the start posture: {0}")]
+    Start(OperatingPointError),
+    #[error("no movement found: IPOPT ended with {status} after {iterations} iterations{reason}")]
+    NoSolution {
+        status: &'static str,
+        iterations: u32,
+        /// Why, where the model can tell: ", and ..." or empty.
+        reason: String,
+    },
+}
+
+impl<const N: usize, const M: usize> Nlp for Transcription<'_, N, M> {
+    fn variables(&self) -> usize {
+        Transcription::variables(self)
+    }
+    fn constraints(&self) -> usize {
+        Transcription::constraints(self)
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        Transcription::bounds(self)
+    }
+    fn objective(&self, w: &[f64]) -> f64 {
+        Transcription::objective(self, w)
+    }
+    fn gradient(&self, w: &[f64], grad: &mut [f64]) {
+        Transcription::gradient(self, w, grad)
+    }
+    fn constraint_values(&self, w: &[f64], g: &mut [f64]) {
+        Transcription::constraint_values(self, w, g)
+    }
+    fn jacobian_structure(&self) -> (&[i32], &[i32]) {
+        Transcription::jacobian_structure(self)
+    }
+    fn jacobian_values(&self, w: &[f64], values: &mut [f64]) {
+        Transcription::jacobian_values(self, w, values)
+    }
+    fn hessian_structure(&self) -> Option<(&[i32], &[i32])> {
+        self.hessian_entries()
+    }
+    fn hessian_values(&self, w: &[f64], objective_factor: f64, lambda: &[f64], values: &mut [f64]) {
+        Transcription::hessian_values(self, w, objective_factor, lambda, values)
+    }
+}
+
+/// Plans `problem` for the parameters `p`, from `guess` (a plan on another mesh, for mesh
+/// refinement) or else from rest states along a minimum-jerk path.
+pub fn plan<const N: usize, const M: usize>(
+    p: &Params<M>,
+    problem: &Problem,
+    guess: Option<&Movement<M>>,
+    print_level: i32,
+) -> Result<Plan<M>, PlanError> {
+    problem.validate()?;
+    p.validate()?;
+    let start = operating_point(p, problem.from).map_err(PlanError::Start)?;
+    let end = operating_point(p, problem.to);
+    let mut nlp = Transcription::<N, M>::new(p, *problem, state_vector(&start.state));
+    let w0 = initial_guess(&nlp, p, problem, guess);
+    let guessed_cost = nlp.cost(&w0);
+    if guessed_cost > 0.0 && guessed_cost.is_finite() {
+        nlp.set_cost_scale(1.0 / guessed_cost);
+    }
+    let options = Options {
+        tolerance: problem.tolerance,
+        max_iterations: MAX_ITERATIONS,
+        print_level,
+        warm: false,
+    };
+    let warm = Options {
+        warm: true,
+        ..options
+    };
+    // First with every tendon taut: a smooth NLP, which IPOPT solves in a few dozen Newton
+    // steps, and a movement the slack guard agrees with (Ft ≥ 0 throughout). Where no tendon
+    // force reaches its bound Ft = 0 there, complementarity holds σ at 0 nearby, so the taut
+    // optimum is the movement's. Otherwise the slack phase goes on from it: started there,
+    // the penalised problem finds the slack phases next to it (started cold it falls into
+    // costlier local minima), and it is kept only where it costs less.
+    nlp.allow_slack(false);
+    let taut = ipopt::solve(&nlp, &w0, options);
+    let mut solve_seconds = taut.seconds;
+    let mut iterations = taut.iterations;
+    if !taut.converged() {
+        let reason = match end {
+            Err(e) => format!(", and the end posture cannot be held: {e}"),
+            Ok(_) => String::new(),
+        };
+        return Err(PlanError::NoSolution {
+            status: status_name(taut.status),
+            iterations,
+            reason,
+        });
+    }
+    nlp.allow_slack(true);
+    let mut solution = taut;
+    if nlp.smallest_relative_force(&solution.w) <= TAUT_MARGIN {
+        let slack = solve_with_slack(&mut nlp, &solution.w, warm);
+        solve_seconds += slack.seconds;
+        iterations += slack.iterations;
+        if let Some(s) = slack
+            .solution
+            .filter(|s| nlp.cost(&s.w) < nlp.cost(&solution.w))
+        {
+            solution = s;
+        }
+    }
+    let residual = nlp.complementarity_residual(&solution.w);
+    let w = &solution.w;
+    let mut movement = Movement {
+        time: nlp.times(w),
+        excitation: vec![],
+        state: vec![],
+    };
+    let mut slack_rate = vec![];
+    for point in 0..nlp.points() {
+        let (x, u, sigma) = nlp.unpack(w, point);
+        movement.excitation.push(u.map(|u| u.clamp(0.0, 1.0)));
+        movement.state.push(physical(p, &x));
+        slack_rate.push(sigma);
+    }
+    Ok(Plan {
+        problem: *problem,
+        movement,
+        objective: nlp.cost(w),
+        iterations,
+        status: status_name(solution.status),
+        solve_seconds,
+        complementarity: residual,
+        hessian: if nlp.has_hessian() {
+            "exact"
+        } else {
+            "limited-memory"
+        },
+        slack_rate,
+    })
+}
+
+/// The NLP's starting point: `guess` resampled, or the equilibria along a minimum-jerk path
+/// with the fibres moving with their paths.
+fn initial_guess<const N: usize, const M: usize>(
+    nlp: &Transcription<N, M>,
+    p: &Params<M>,
+    problem: &Problem,
+    guess: Option<&Movement<M>>,
+) -> Vec<f64> {
+    let mut w = vec![0.0; nlp.variables()];
+    let duration = problem.duration.guess();
+    nlp.pack_duration(&mut w, duration);
+    let path = MinimumJerk {
+        from: problem.from,
+        to: problem.to,
+        start: 0.0,
+        duration,
+    };
+    let mut last = operating_point(p, problem.from).ok();
+    for (point, &t) in nlp.times(&w).iter().enumerate() {
+        let (x, u) = match guess {
+            Some(m) => {
+                let (u, s) = m.at(t * m.span().1 / duration);
+                (state_vector::<N, M>(&s), u)
+            }
+            None => {
+                let q = path.at(t);
+                if let Ok(op) = operating_point(p, q.angle) {
+                    last = Some(op);
+                }
+                let op = last.expect("the start posture has an equilibrium");
+                let mut s = op.state;
+                s.angle = q.angle;
+                s.velocity = q.velocity;
+                for i in 0..M {
+                    s.fiber_velocity[i] = p.geometry(i, q.angle).path_slope * q.velocity;
+                }
+                (state_vector::<N, M>(&s), op.excitation)
+            }
+        };
+        nlp.pack(&mut w, point, &x, &u, &[0.0; M]);
+    }
+    w
+}
+
+/// The solves of the slack phase: the solution, if one is complementary, and their cost.
+struct SlackPhase {
+    solution: Option<ipopt::Solution>,
+    seconds: f64,
+    iterations: u32,
+}
+
+/// From the taut optimum `start`, the slack rates free under the complementarity penalty,
+/// raising ρ tenfold until the penalty is exact (a taut tendon with σ > 0 would shorten
+/// without its force changing).
+fn solve_with_slack<const N: usize, const M: usize>(
+    nlp: &mut Transcription<N, M>,
+    start: &[f64],
+    options: Options,
+) -> SlackPhase {
+    let mut weight = COMPLEMENTARITY_WEIGHT;
+    let mut phase = SlackPhase {
+        solution: None,
+        seconds: 0.0,
+        iterations: 0,
+    };
+    let mut from = start.to_vec();
+    while weight <= MAX_COMPLEMENTARITY_WEIGHT {
+        nlp.set_complementarity_weight(weight);
+        let s = ipopt::solve(nlp, &from, options);
+        phase.seconds += s.seconds;
+        phase.iterations += s.iterations;
+        if !s.converged() {
+            break;
+        }
+        if nlp.complementarity_residual(&s.w) <= COMPLEMENTARITY_TOLERANCE {
+            phase.solution = Some(s);
+            break;
+        }
+        from = s.w;
+        weight *= 10.0;
+    }
+    nlp.set_complementarity_weight(COMPLEMENTARITY_WEIGHT);
+    phase
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::muscle_set::forearm;
+    use crate::planning::replay::replay;
+
+    #[test]
+    fn the_reach_is_planned_and_replays_open_loop() {
+        let p = forearm();
+        let problem = Problem {
+            intervals: 25,
+            ..Problem::reach(0.0, -std::f64::consts::FRAC_PI_4, 0.5)
+        };
+        let plan = plan::<8, 2>(p, &problem, None, 0).unwrap();
+        let replayed = replay::<8, 2>(p, &plan.movement, 1e-10).unwrap();
+        let end = replayed.last().unwrap();
+        // Open loop, the plan's own discretisation error is all that separates the two.
+        assert!((end.angle + std::f64::consts::FRAC_PI_4).abs().to_degrees() < 0.01);
+        assert!(end.velocity.abs() < 1e-3, "{}", end.velocity);
+        assert!(plan.complementarity <= COMPLEMENTARITY_TOLERANCE);
+        // The end held: the activations at rest under the final excitations (3.3).
+        let last = plan.movement.state.last().unwrap();
+        let u = plan.movement.excitation.last().unwrap();
+        for (i, mp) in p.muscles.iter().enumerate() {
+            let rate = crate::activation::activation_rate(mp, last.activation[i], u[i]);
+            assert!(rate.abs() < 1e-6, "da{i}/dt = {rate}");
+        }
+    }
+
+    #[test]
+    fn an_end_posture_no_muscle_holds_is_no_solution() {
+        let problem = Problem {
+            intervals: 20,
+            ..Problem::reach(0.0, -std::f64::consts::FRAC_PI_3, 0.5)
+        };
+        let err = plan::<8, 2>(forearm(), &problem, None, 0).unwrap_err();
+        let message = err.to_string();
+        assert!(
+            message.starts_with("no movement found: IPOPT ended with"),
+            "{message}"
+        );
+        assert!(
+            message.contains("the end posture cannot be held"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn a_reach_too_fast_for_the_excitation_limits_is_no_solution() {
+        let problem = Problem {
+            intervals: 20,
+            ..Problem::reach(0.0, -std::f64::consts::FRAC_PI_4, 0.05)
+        };
+        let err = plan::<8, 2>(forearm(), &problem, None, 0).unwrap_err();
+        assert!(matches!(err, PlanError::NoSolution { .. }), "{err}");
+    }
+
+    #[test]
+    fn bad_problems_name_the_value() {
+        let problem = Problem::reach(0.0, -0.5, -1.0);
+        let err = plan::<8, 2>(forearm(), &problem, None, 0).unwrap_err();
+        assert_eq!(err.to_string(), "duration = -1: must be positive");
+    }
+}

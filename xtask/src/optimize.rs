@@ -1,0 +1,243 @@
+//! `cargo xtask optimize`: a movement planned by direct collocation (src/planning), written
+//! as a plan file (CSV in the plant's names), a JSON summary beside it and a plot, and
+//! checked by replaying its excitations open loop through the project's integrator.
+
+use crate::root;
+use crate::suite;
+use clap::Args;
+use forearm::movement::Movement;
+use forearm::muscle_set::{elbow6_set, forearm};
+use forearm::params::Params;
+use forearm::planning::replay::replay;
+use forearm::planning::solve::{Plan, plan};
+use forearm::planning::{Cost, Duration, Problem, Scheme};
+use serde_json::json;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[derive(Args)]
+pub struct OptimizeArgs {
+    /// Start angle θ0 in rad, at rest in its equilibrium.
+    #[arg(long, allow_hyphen_values = true)]
+    from: f64,
+    /// End angle θ1 in rad, held at rest.
+    #[arg(long, allow_hyphen_values = true)]
+    to: f64,
+    /// Duration in s (the first guess with --free-duration).
+    #[arg(long, default_value_t = 0.5)]
+    duration: f64,
+    /// Let the duration vary in [MIN, MAX] s, priced by --time-weight.
+    #[arg(long, num_args = 2, value_names = ["MIN", "MAX"])]
+    free_duration: Option<Vec<f64>>,
+    #[arg(long, default_value_t = 50)]
+    intervals: usize,
+    /// hermite_simpson or trapezoidal.
+    #[arg(long, default_value = "hermite_simpson")]
+    scheme: String,
+    /// IPOPT's tolerance.
+    #[arg(long, default_value_t = 1e-8)]
+    tol: f64,
+    /// Weight of ∫Σu² dt.
+    #[arg(long, default_value_t = 1.0)]
+    excitation_weight: f64,
+    /// Weight of ∫Σa² dt.
+    #[arg(long, default_value_t = 0.0)]
+    activation_weight: f64,
+    /// Weight of ∫Σ(Ft/Fo)² dt.
+    #[arg(long, default_value_t = 0.0)]
+    tendon_force_weight: f64,
+    /// Weight of ∫θ⃛² dt.
+    #[arg(long, default_value_t = 0.0)]
+    jerk_weight: f64,
+    /// Weight of the duration (free duration only).
+    #[arg(long, default_value_t = 0.0)]
+    time_weight: f64,
+    /// forearm or elbow6.
+    #[arg(long, default_value = "forearm")]
+    muscles: String,
+    /// Also solve on twice the mesh, from this solution, and report the cost's change.
+    #[arg(long)]
+    refine: bool,
+    /// Print IPOPT's iteration log.
+    #[arg(long)]
+    verbose: bool,
+    /// The plan file; its .json summary and .png plot go beside it.
+    #[arg(long, default_value = "out/plan.csv")]
+    out: PathBuf,
+}
+
+pub fn run(args: &OptimizeArgs) -> Result<(), String> {
+    let scheme = Scheme::from_name(&args.scheme)
+        .ok_or_else(|| format!("--scheme {}: hermite_simpson or trapezoidal", args.scheme))?;
+    let duration = match args.free_duration.as_deref() {
+        Some(&[min, max]) => Duration::Free {
+            guess: args.duration,
+            min,
+            max,
+        },
+        _ => Duration::Fixed(args.duration),
+    };
+    let problem = Problem {
+        from: args.from,
+        to: args.to,
+        duration,
+        cost: Cost {
+            excitation: args.excitation_weight,
+            activation: args.activation_weight,
+            tendon_force: args.tendon_force_weight,
+            jerk: args.jerk_weight,
+            final_time: args.time_weight,
+        },
+        scheme,
+        intervals: args.intervals,
+        tolerance: args.tol,
+    };
+    match args.muscles.as_str() {
+        "forearm" => solve_and_write::<8, 2>(forearm(), &problem, args, |i| format!("u{}", i + 1)),
+        "elbow6" => {
+            let set = elbow6_set();
+            let p = set.params::<6>().expect("elbow6 has six muscles");
+            solve_and_write::<20, 6>(&p, &problem, args, |i| {
+                format!("{}.excitation", p.muscles[i].name)
+            })
+        }
+        other => Err(format!("--muscles {other}: forearm or elbow6")),
+    }
+}
+
+fn solve_and_write<const N: usize, const M: usize>(
+    p: &Params<M>,
+    problem: &Problem,
+    args: &OptimizeArgs,
+    excitation_name: impl Fn(usize) -> String,
+) -> Result<(), String> {
+    let print_level = if args.verbose { 5 } else { 0 };
+    let solved = plan::<N, M>(p, problem, None, print_level).map_err(|e| e.to_string())?;
+    let refined = if args.refine {
+        let finer = Problem {
+            intervals: 2 * problem.intervals,
+            ..*problem
+        };
+        Some(
+            plan::<N, M>(p, &finer, Some(&solved.movement), print_level)
+                .map_err(|e| e.to_string())?,
+        )
+    } else {
+        None
+    };
+    let check = replay_check::<N, M>(p, &solved.movement)?;
+    let names: [String; M] = std::array::from_fn(excitation_name);
+    let mut csv = Vec::new();
+    solved
+        .movement
+        .write_csv(p.names(), &names, &mut csv)
+        .map_err(|e| e.to_string())?;
+    if let Some(dir) = args.out.parent() {
+        fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    fs::write(&args.out, csv).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let summary = summary(&solved, refined.as_ref(), &check, args);
+    let json_path = args.out.with_extension("json");
+    fs::write(
+        &json_path,
+        serde_json::to_string_pretty(&summary).expect("json") + "\n",
+    )
+    .map_err(|e| format!("{}: {e}", json_path.display()))?;
+    println!("{}", serde_json::to_string_pretty(&summary).expect("json"));
+    plot(&args.out)
+}
+
+/// The replay's final angle error and RMS angle difference, in degrees.
+struct Check {
+    final_error: f64,
+    rms: f64,
+    final_velocity: f64,
+}
+
+fn replay_check<const N: usize, const M: usize>(
+    p: &Params<M>,
+    m: &Movement<M>,
+) -> Result<Check, String> {
+    let states = replay::<N, M>(p, m, 1e-10).map_err(|e| format!("replay: {e}"))?;
+    let differences: Vec<f64> = states
+        .iter()
+        .zip(&m.state)
+        .map(|(r, s)| r.angle - s.angle)
+        .collect();
+    let rms = (differences.iter().map(|d| d * d).sum::<f64>() / differences.len() as f64).sqrt();
+    let last = states.last().expect("a movement has rows");
+    Ok(Check {
+        final_error: differences.last().expect("rows").to_degrees(),
+        rms: rms.to_degrees(),
+        final_velocity: last.velocity,
+    })
+}
+
+fn summary<const M: usize>(
+    solved: &Plan<M>,
+    refined: Option<&Plan<M>>,
+    check: &Check,
+    args: &OptimizeArgs,
+) -> serde_json::Value {
+    let problem = &solved.problem;
+    let (duration, free) = match problem.duration {
+        Duration::Fixed(t) => (t, None),
+        Duration::Free { min, max, .. } => (solved.movement.span().1, Some([min, max])),
+    };
+    json!({
+        "problem": {
+            "muscles": args.muscles,
+            "from": problem.from,
+            "to": problem.to,
+            "duration": duration,
+            "free_duration": free,
+            "intervals": problem.intervals,
+            "scheme": problem.scheme.name(),
+            "tolerance": problem.tolerance,
+            "cost": {
+                "excitation": problem.cost.excitation,
+                "activation": problem.cost.activation,
+                "tendon_force": problem.cost.tendon_force,
+                "jerk": problem.cost.jerk,
+                "final_time": problem.cost.final_time,
+            },
+        },
+        "status": "solved",
+        "solver": "ipopt 3.11 with MUMPS",
+        "hessian": solved.hessian,
+        "ipopt_status": solved.status,
+        "objective": solved.objective,
+        "iterations": solved.iterations,
+        "solve_seconds": solved.solve_seconds,
+        "complementarity": solved.complementarity,
+        "replay": {
+            "final_angle_error_deg": check.final_error,
+            "rms_angle_difference_deg": check.rms,
+            "final_velocity": check.final_velocity,
+        },
+        "refined": refined.map(|r| json!({
+            "intervals": r.problem.intervals,
+            "objective": r.objective,
+            "iterations": r.iterations,
+            "solve_seconds": r.solve_seconds,
+            "relative_change": (r.objective - solved.objective) / solved.objective,
+        })),
+    })
+}
+
+/// The plan's plot beside it (xtask/python/plot_plan.py, in the project's venv).
+fn plot(csv: &Path) -> Result<(), String> {
+    let python = suite::python_env()?;
+    let script = root().join("xtask/python/plot_plan.py");
+    let status = Command::new(python)
+        .arg(script)
+        .arg(csv)
+        .status()
+        .map_err(|e| format!("plot_plan.py: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("plot_plan.py failed: {status}"))
+    }
+}
