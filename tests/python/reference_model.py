@@ -27,6 +27,7 @@ work its path takes (model.md, "Geometry"). Everything else is the same.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -606,7 +607,11 @@ class Piece:
     t1: float
     solution: object  # scipy OdeSolution
     slack: tuple[bool, ...]  # per muscle, True = slack
-    excitation: tuple[float, ...]  # per muscle
+    excitation: tuple[float, ...] | Callable[[float], tuple[float, ...]]  # per muscle, or u(t)
+
+    def excitation_at(self, t: float) -> tuple[float, ...]:
+        """The excitations at the time t inside the piece."""
+        return _excitation_function(self.excitation)(t)
 
 
 class Trajectory:
@@ -655,7 +660,9 @@ class Trajectory:
             half = 0.5 * np.diff(edges)
             times = (0.5 * (edges[:-1] + edges[1:])[:, None] + half[:, None] * nodes).ravel()
             states = piece.solution(times).T
-            values = np.array([integrand(x, piece.excitation, piece.slack) for x in states])
+            values = np.array(
+                [integrand(x, piece.excitation_at(s), piece.slack) for s, x in zip(times, states)]
+            )
             total += float(np.sum(values.reshape(n, 8) * weights * half[:, None]))
         return total
 
@@ -735,6 +742,11 @@ def _fired_events(model: Model, x, u, slack: tuple[bool, ...], t_events) -> set[
     return fired
 
 
+def _excitation_function(u) -> Callable[[float], tuple[float, ...]]:
+    """A segment's excitations as a function of time: u itself if it is one, else constant."""
+    return u if callable(u) else lambda t: u
+
+
 def simulate(
     model: Model,
     x0,
@@ -747,7 +759,9 @@ def simulate(
     """Integrate the hybrid system.
 
     ``segments`` lists (start time, (u1, ..., uM)) of piecewise-constant excitations,
-    the first starting at the initial time. Each excitation switch and each
+    the first starting at the initial time; a segment's excitations may instead be a function
+    u(t) -> (u1, ..., uM), smooth inside the segment (a planned movement's piecewise-linear
+    excitations: one segment per piece). Each excitation switch and each
     tendon mode switch starts a new ``solve_ivp`` call. The default atol is rtol
     times 1 rad, 10 rad/s, 100 N, 1 m/s and 1 (activation).
     """
@@ -756,14 +770,15 @@ def simulate(
         atol = rtol * np.array([1.0, 10.0, *([100.0] * m), *([1.0] * m), *([1.0] * m)])
     x = np.asarray(x0, dtype=float)
     t = segments[0][0]
-    u0 = segments[0][1]
+    u0 = _excitation_function(segments[0][1])(t)
     slack = tuple(model.initial_slack(i, x, u0) for i in range(m))
     pieces: list[Piece] = []
     bounds = [s[0] for s in segments[1:]] + [t_end]
     for (_, u), t_stop in zip(segments, bounds):
+        excitation = _excitation_function(u)
         while t < t_stop:
             result = solve_ivp(
-                lambda s, y: model.rhs(y, u, slack),
+                lambda s, y: model.rhs(y, excitation(s), slack),
                 (t, t_stop),
                 x,
                 method=method,
@@ -777,7 +792,7 @@ def simulate(
             pieces.append(Piece(t, result.t[-1], result.sol, slack, u))
             t, x = result.t[-1], result.y[:, -1].copy()
             if result.status == 1:
-                fired = _fired_events(model, x, u, slack, result.t_events)
+                fired = _fired_events(model, x, excitation(t), slack, result.t_events)
                 slack = tuple(not s if i in fired else s for i, s in enumerate(slack))
     return Trajectory(model, pieces)
 
