@@ -51,6 +51,11 @@ import reference_model as rm
 RHO = 1e4
 #: Weight of the first stage of the penalty continuation.
 RHO_START = 1e2
+#: Largest (Ft/Fo)(σ/σn) accepted at a solution of the penalised problem. A solved plan leaves
+#: ~6e-11 at ρ = 1e4 (IPOPT's barrier residue, ∝ 1/ρ); one that cannot be made without a slack
+#: rate on a taut tendon (the reach in 0.05 s) keeps ~1e2 whatever ρ (1e4 … 1e8 measured): the
+#: penalised NLP is solved, the movement is not.
+COMPLEMENTARITY_TOLERANCE = 1e-7
 #: θ is kept within the joint range widened by this much (rad): far beyond where any plan goes,
 #: it only keeps the ligament exponentials (4.15) finite in IPOPT's trial steps.
 THETA_MARGIN = 0.3
@@ -247,6 +252,16 @@ def solve(model: rm.Model, problem: Problem) -> dict:
     slack = np.empty((2 * k_count + 1, m))
     slack[0::2], slack[1::2] = sn_v, sm_v
     cost_value, penalty_value = (float(v) for v in objective_parts(wopt))
+    product = states[:, force] / fo * slack / ss
+    row, muscle = np.unravel_index(np.argmax(product), product.shape)
+    if product[row, muscle] > COMPLEMENTARITY_TOLERANCE:
+        raise PlanningError(
+            f"IPOPT: {stats['return_status']} on the penalised problem, but the complementarity "
+            f"fails: (Ft/Fo)(σ/σn) = {product[row, muscle]:.3g} for muscle {muscle + 1} at "
+            f"t = {times[row]:.4g} s (Ft = {states[row, 2 + muscle]:.4g} N, σ = {slack[row, muscle]:.4g} N/s): "
+            f"the movement needs a taut tendon pulled by a slack rate, so the model cannot make it "
+            f"(θ {problem.theta_from} → {problem.theta_to} rad in {problem.duration} s): no trajectory"
+        )
     return {
         "time": times,
         "excitation": controls,
