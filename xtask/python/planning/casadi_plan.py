@@ -72,6 +72,8 @@ class Problem:
     intervals: int
     tol: float = 1e-8
     rho: float = RHO
+    #: False: σ = 0, every tendon taut throughout (a check for movements that never go slack).
+    slack: bool = True
 
 
 class PlanningError(RuntimeError):
@@ -81,10 +83,6 @@ class PlanningError(RuntimeError):
 def start_state(model: rm.Model, theta: float) -> tuple[np.ndarray, np.ndarray]:
     """(x, u) at rest at θ with the least Σ a² (muscle_set_reference's independent solve)."""
     return msr.operating_point(model, theta)
-
-
-def state_scale(model: rm.Model) -> np.ndarray:
-    return model.state_scale()
 
 
 def slack_rate_scale(model: rm.Model) -> np.ndarray:
@@ -109,14 +107,15 @@ def penalty_stages(rho: float) -> list[float]:
     return stages
 
 
-def solve(model: rm.Model, problem: Problem) -> dict:
+def solve(model: rm.Model, problem: Problem, initial: dict | None = None) -> dict:
     """Solve the planning NLP; returns the collocation points (time, u, x, σ) and the statistics,
-    or raises PlanningError with IPOPT's reason."""
+    or raises PlanningError with IPOPT's reason. ``initial``, a plan of the same movement on
+    another mesh (what this returns), is interpolated for the initial guess."""
     started = time.perf_counter()
     n, m, k_count = model.state_count, model.size, problem.intervals
     h = problem.duration / k_count
     f = cm.rhs_function(model)
-    sx = state_scale(model)
+    sx = model.state_scale()
     ss = slack_rate_scale(model)
     fo = np.array([mu.max_force for mu in model.muscles])
     force = slice(2, 2 + m)
@@ -166,15 +165,20 @@ def solve(model: rm.Model, problem: Problem) -> dict:
     lx[:, 0] = hx[:, 0] = x0s
     lx[0, -1] = hx[0, -1] = problem.theta_to
     ls = np.zeros((m, k_count + 1))
-    hs = np.full((m, k_count + 1), np.inf)
+    slack_limit = np.inf if problem.slack else 0.0
+    hs = np.full((m, k_count + 1), slack_limit)
     hs[:, -1] = 0.0
+    # Complementarity at the fixed start, exactly: a tendon that carries force there is taut.
+    # (The penalty cannot see it: the relaxed triceps carries 0.006 N, 3e-6 Fo, and took a
+    # slack rate ∝ 1/h there, a force impulse at t = 0.)
+    hs[x0[force] > 0.0, 0] = 0.0
     lbw = np.concatenate([
         lx.ravel(order="F"), np.zeros(m * (k_count + 1)), ls.ravel(order="F"),
         np.tile(low_x, k_count), np.zeros(m * k_count),
     ])
     ubw = np.concatenate([
         hx.ravel(order="F"), np.ones(m * (k_count + 1)), hs.ravel(order="F"),
-        np.tile(high_x, k_count), np.full(m * k_count, np.inf),
+        np.tile(high_x, k_count), np.full(m * k_count, slack_limit),
     ])
 
     # Initial guess: θ linear between the postures (θ̇ its slope), the rest the start equilibrium.
@@ -192,6 +196,19 @@ def solve(model: rm.Model, problem: Problem) -> dict:
         guess(tn).ravel(order="F"), np.tile(u0, k_count + 1), np.zeros(m * (k_count + 1)),
         guess(tm).ravel(order="F"), np.zeros(m * k_count),
     ])
+    if initial is not None:
+        def interpolate(key, times, scale):
+            values = initial[key]
+            return np.column_stack(
+                [np.interp(times, initial["time"], values[:, j]) / scale[j] for j in range(values.shape[1])]
+            )
+
+        w0 = np.concatenate([
+            interpolate("state", tn, sx).ravel(), interpolate("excitation", tn, np.ones(m)).ravel(),
+            interpolate("slack_rate", tn, ss).ravel(), interpolate("state", tm, sx).ravel(),
+            interpolate("slack_rate", tm, ss).ravel(),
+        ])
+        w0 = np.clip(w0, lbw, ubw)
 
     rho = ca.SX.sym("rho")
     nlp = {"x": w, "p": rho, "f": cost + rho * penalty, "g": g}
@@ -277,7 +294,7 @@ def solve(model: rm.Model, problem: Problem) -> dict:
     }
 
 
-def column_names(model: rm.Model, names: list[str], forearm: bool) -> list[str]:
+def column_names(names: list[str], forearm: bool) -> list[str]:
     """The plan's CSV header: time, excitations, angle, velocity, then per quantity per muscle."""
     excitations = ["u1", "u2"] if forearm else [f"{name}.excitation" for name in names]
     columns = ["time", *excitations, "elbow.angle", "elbow.velocity"]
@@ -292,7 +309,7 @@ def write_plan(path: Path, model: rm.Model, names: list[str], forearm: bool, pro
     lengths = cm.fibre_lengths_function(model)
     with open(path, "w", newline="") as out:
         writer = csv.writer(out)
-        writer.writerow(column_names(model, names, forearm))
+        writer.writerow(column_names(names, forearm))
         for t, u, x in zip(plan["time"], plan["excitation"], plan["state"]):
             lm = np.array(lengths(x)).ravel()
             row = [t, *u, x[0], x[1], *x[2 + 2 * m :], *x[2 : 2 + m], *lm, *x[2 + m : 2 + 2 * m]]

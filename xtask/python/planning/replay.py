@@ -83,7 +83,8 @@ def replay(plan_csv_path: str | Path, model: rm.Model | None = None) -> dict:
     plan's rows), final_velocity (rad/s, replayed), max_angle_error_deg, the plan's and the
     replay's end angles, the number of tendon mode switches of the replay, and the largest
     differences of tendon force (N) and fibre velocity (m/s) at the plan's rows (where a plan
-    that rings in the stiff tendon mode would show it).
+    that rings in the stiff tendon mode would show it); final_rates is dx/dt at the replay's end
+    (zero for a posture held at rest).
     """
     header, data = read_plan(plan_csv_path)
     names = muscle_names(header)
@@ -110,6 +111,7 @@ def replay(plan_csv_path: str | Path, model: rm.Model | None = None) -> dict:
         "mode_switches": len(trajectory.pieces) - len(segments),
         "max_tendon_force_difference": float(np.max(np.abs(replayed[:, force] - x[:, force]))),
         "max_fiber_velocity_difference": float(np.max(np.abs(replayed[:, velocity] - x[:, velocity]))),
+        "final_rates": model.rhs(replayed[-1], u[-1], trajectory.pieces[-1].slack).tolist(),
     }
 
 
@@ -121,6 +123,8 @@ def main(argv=None) -> int:
     model = msr.model(msr.load(args.set_path)) if args.set_path else None
     result = replay(args.plan, model)
     for key, value in result.items():
+        if isinstance(value, list):
+            value = "[" + ", ".join(f"{v:.3g}" for v in value) + "]"
         print(f"{key}: {value:.6g}" if isinstance(value, float) else f"{key}: {value}")
     return 0
 
