@@ -32,6 +32,7 @@ import casadi_model as cm  # noqa: E402
 import casadi_plan as cp  # noqa: E402
 import replay  # noqa: E402
 
+import muscle_set_reference as msr  # noqa: E402
 import reference_model as rm  # noqa: E402
 
 RELATIVE = 1e-12
@@ -93,6 +94,18 @@ def test_the_port_equals_the_reference_rhs():
         assert np.all(np.abs(got - expected) <= RELATIVE * scale), (x, u, got - expected)
         branches |= {x[2 + i] < m.critical_force for i, m in enumerate(model.muscles)}
     assert branches == {True, False}, "both tendon branches sampled"
+
+
+def test_the_port_equals_the_reference_rhs_for_elbow6():
+    # Any M: the six muscles of src/muscle_sets/elbow6.toml through muscle_set_reference.
+    model = msr.model(msr.load(REPO_ROOT / "src" / "muscle_sets" / "elbow6.toml"))
+    f = cm.rhs_function(model)
+    rng = np.random.default_rng(6)
+    for _ in range(20):
+        x, u = random_state(model, rng)
+        expected = model.rhs(x, u)
+        got = np.array(f(x, u, np.zeros(model.size))).ravel()
+        assert np.all(np.abs(got - expected) <= RELATIVE * term_sizes(model, x, u)), got - expected
 
 
 def test_the_slack_rate_adds_to_the_force_rate_and_gives_the_slack_mode():

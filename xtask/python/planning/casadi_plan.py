@@ -49,6 +49,12 @@ import reference_model as rm
 
 #: Default weight of the complementarity penalty (see the module's doc).
 RHO = 1e4
+#: IPOPT's objective scaling. The cost's gradient in one excitation is ~h·u, 1e-7 at 400
+#: intervals: unscaled, IPOPT's barrier (μ down to ~tol) held an excitation that belongs on its
+#: bound u = 0 at μ/(∂J/∂u) ∝ K, so the triceps co-contracted more on every finer mesh and J
+#: rose by 0.7 % (200 → 400) and 1.7 % (400 → 800) intervals instead of converging. ×1e3 puts
+#: that residue below 2e-7 at 400 intervals; ×1e5 changes J by 4e-6 relative only.
+OBJECTIVE_SCALE = 1e3
 #: Weight of the first stage of the penalty continuation.
 RHO_START = 1e2
 #: Largest (Ft/Fo)(σ/σn) accepted at a solution of the penalised problem. A solved plan leaves
@@ -214,6 +220,7 @@ def solve(model: rm.Model, problem: Problem, initial: dict | None = None) -> dic
     nlp = {"x": w, "p": rho, "f": cost + rho * penalty, "g": g}
     options = {
         "ipopt.tol": problem.tol,
+        "ipopt.obj_scaling_factor": OBJECTIVE_SCALE,
         "ipopt.linear_solver": "mumps",
         "ipopt.max_iter": MAX_ITERATIONS,
         "ipopt.print_level": 0,
