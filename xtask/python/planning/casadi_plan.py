@@ -18,12 +18,15 @@ the same points), σn_i = Kt_i(0)·vmax_i (σ/σn is the tendon shortening the g
 units of vmax). A penalty keeps IPOPT's constraints regular (a relaxed Ft·σ ≤ ε constraint
 makes the constraint Jacobian degenerate as ε → 0) and is exact once ρ exceeds the
 complementarity's multipliers: then one of Ft, σ sits on its bound and the product is only
-IPOPT's barrier residue. Measured on the reach at 50 intervals: ρ = 1 lets σ hold tendons up
-(max Ft·σ 3e4 N²/s, J 2.7 % low); from ρ = 1e4 the largest product is ~200/ρ N²/s at the fixed
-start (the triceps there carries 0.006 N, so its penalty is weak) and J moves by 5e-7 (reach)
-and 4e-4 (reverse) relative from ρ = 1e4 to 1e5. Default ρ = 1e4, reached by continuation from
-1e2 (``penalty_stages``). IPOPT's bound relaxation is off: relaxed bounds let Ft < 0 make the
-penalty negative. The JSON reports the penalty and the largest Ft·σ of every plan.
+IPOPT's barrier residue. With the objective unscaled, ρ = 1 let σ hold tendons up on the reach
+(max Ft·σ 3e4 N²/s, J 2.7 % low). With the objective scaled (OBJECTIVE_SCALE) the default
+ρ = 1e2 leaves Ft·σ ≤ 0.02 N²/s (scaled 1e-10) and the reverse's J moves by 1e-5 relative
+from ρ = 1e2 to 1e3, while ρ = 1e4 made IPOPT run out of iterations on the reverse at 200
+intervals (a sharper complementarity, the MPCC's lack of an interior). A larger --rho is
+reached by continuation from 1e2 (``penalty_stages``). A tendon carrying force at the fixed
+start has σ = 0 there by a bound. IPOPT's bound relaxation is off: relaxed bounds let Ft < 0
+make the penalty negative. The JSON reports the penalty and the largest Ft·σ of every plan,
+and a solution whose complementarity fails (COMPLEMENTARITY_TOLERANCE) is an error.
 
 Scaling: the variables are x / [1 rad, 1 rad/s, Fo, vmax, 1], σ / σn; the defects are divided by
 the same state scales, so every constraint is O(1).
@@ -48,7 +51,7 @@ import muscle_set_reference as msr
 import reference_model as rm
 
 #: Default weight of the complementarity penalty (see the module's doc).
-RHO = 1e4
+RHO = 1e2
 #: IPOPT's objective scaling. The cost's gradient in one excitation is ~h·u, 1e-7 at 400
 #: intervals: unscaled, IPOPT's barrier (μ down to ~tol) held an excitation that belongs on its
 #: bound u = 0 at μ/(∂J/∂u) ∝ K, so the triceps co-contracted more on every finer mesh and J
@@ -106,7 +109,8 @@ def ipopt_version() -> str:
 def penalty_stages(rho: float) -> list[float]:
     """The penalty weights solved in turn: ×100 from RHO_START up to ρ (the first stage finds the
     movement while the penalty is weak, so that a strong one does not trap IPOPT in a worse
-    local optimum, as a cold start at ρ = 1e4 did at 25 intervals: J 40× higher)."""
+    local optimum, as a cold start at ρ = 1e4 did on the reach at 25 intervals before the
+    objective was scaled: J 40× higher)."""
     stages = [rho]
     while stages[0] / 100.0 >= RHO_START:
         stages.insert(0, stages[0] / 100.0)
@@ -240,7 +244,7 @@ def solve(model: rm.Model, problem: Problem, initial: dict | None = None) -> dic
     })
     objective_parts = ca.Function("parts", [w], [cost, penalty])
     solve_seconds, iterations, result = 0.0, 0, None
-    for stage, weight in enumerate(penalty_stages(problem.rho)):
+    for weight in penalty_stages(problem.rho):
         solver = cold if result is None else warm
         start = {"x0": w0} if result is None else {
             "x0": result["x"], "lam_x0": result["lam_x"], "lam_g0": result["lam_g"]}
