@@ -60,11 +60,12 @@ RHO = 1e2
 OBJECTIVE_SCALE = 1e3
 #: Weight of the first stage of the penalty continuation.
 RHO_START = 1e2
-#: Largest (Ft/Fo)(σ/σn) accepted at a solution of the penalised problem. A solved plan leaves
-#: ~6e-11 at ρ = 1e4 (IPOPT's barrier residue, ∝ 1/ρ); one that cannot be made without a slack
-#: rate on a taut tendon (the reach in 0.05 s) keeps ~1e2 whatever ρ (1e4 … 1e8 measured): the
-#: penalised NLP is solved, the movement is not.
-COMPLEMENTARITY_TOLERANCE = 1e-7
+#: Largest (Ft/Fo)(σ/σn) accepted at a solution of the penalised problem: e.g. 1 % of Fo with a
+#: slack rate of 1e-3 σn (~150 N/s). Solved plans leave at most ~5e-7 (IPOPT's barrier residue at
+#: ρ = 1e2: elbow6's reach to −0.5 rad at 25 intervals; the forearm's ≤ 1e-8); one that cannot be
+#: made without a slack rate on a taut tendon (the reach in 0.05 s) keeps ~1e2 whatever ρ
+#: (1e4 … 1e8 measured): the penalised NLP is solved, the movement is not.
+COMPLEMENTARITY_TOLERANCE = 1e-5
 #: θ is kept within the joint range widened by this much (rad): far beyond where any plan goes,
 #: it only keeps the ligament exponentials (4.15) finite in IPOPT's trial steps.
 THETA_MARGIN = 0.3
