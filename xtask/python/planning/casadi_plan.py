@@ -20,8 +20,9 @@ makes the constraint Jacobian degenerate as ε → 0) and is exact once ρ excee
 complementarity's multipliers: then one of Ft, σ sits on its bound and the product is only
 IPOPT's barrier residue. With the objective unscaled, ρ = 1 let σ hold tendons up on the reach
 (max Ft·σ 3e4 N²/s, J 2.7 % low). With the objective scaled (OBJECTIVE_SCALE) the default
-ρ = 1e2 leaves Ft·σ ≤ 0.02 N²/s (scaled 1e-10) and the reverse's J moves by 1e-5 relative
-from ρ = 1e2 to 1e3, while ρ = 1e4 made IPOPT run out of iterations on the reverse at 200
+ρ = 1e2 leaves Ft·σ ≤ 11 N²/s (scaled 4e-8; ≤ 0.05 N²/s from 100 intervals) and J moves by
+1e-5 relative (reverse, 100 and 200 intervals) from ρ = 1e2 to 1e3 and by 1.6e-4 (reach, 50
+intervals) to 1e4, while ρ = 1e4 made IPOPT run out of iterations on the reverse at 200
 intervals (a sharper complementarity, the MPCC's lack of an interior). A larger --rho is
 reached by continuation from 1e2 (``penalty_stages``). A tendon carrying force at the fixed
 start has σ = 0 there by a bound. IPOPT's bound relaxation is off: relaxed bounds let Ft < 0
