@@ -17,6 +17,13 @@ MocoCasADiSolver poses the contract's problem (/work/plan/issue17_contract.md):
 - Hermite-Simpson on K uniform mesh intervals, IPOPT with a limited-memory Hessian,
   convergence and constraint tolerances both `--tol`, `parallel` = 0 (one thread).
 
+Geometry: --geometry peer (default) keeps the peer's straight-line paths, whose moment arms
+drift from (4.2)/(4.3) past 90 degrees of flexion (at theta = -pi/4 the biceps' is 0.025 m
+against 0.035 m and the triceps' +0.0006 m against -0.016 m); --geometry thesis puts the
+project's own polynomials in a FunctionBasedPath: length (A.3)/(A.4), moment arm (4.2)/(4.3)
+(the torque) and lengthening speed d ltm/dq q' (the path velocity), as the thesis's default
+geometry uses the two fits.
+
 Angles: the peer's coordinate q is flexion, q = -theta (theta of model.md), so theta 0 ->
 -pi/4 is q 0 -> +pi/4; the CSV is written back in theta.
 
@@ -35,21 +42,78 @@ import sys
 import time
 from pathlib import Path
 
+import tomllib
+
 import numpy as np
 import opensim as osim
+from numpy.polynomial import Polynomial
 from scipy.optimize import brentq, minimize
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "peers"))
 import opensim_elbow as peer  # noqa: E402  (the peer's constants and geometry)
 
 COORDINATE = "/jointset/elbow/flexion"
+FOREARM = Path(__file__).resolve().parents[3] / "src" / "muscle_sets" / "forearm.toml"
 # theta's range of model.md, [-3 pi/10, pi/2], on q = -theta: the state's bounds.
 Q_BOUNDS = (-math.pi / 2, 3 * math.pi / 10)
 SPEED_BOUND = 50.0  # rad/s, Moco's usual default, stated so the guess (the midpoint) is 0
 
 
-def project_muscle(name, spec, ground, forearm, tendon):
-    """A DeGrooteFregly2016Muscle with the project's parameters for `name`."""
+def polynomial_in_q(coefficients):
+    """The polynomial in q (numpy, lowest order first) of one of src/muscle_sets/forearm.toml's
+    polynomials in phi (degrees, lowest order first), phi = 90 + (180/pi) q on the peer's
+    coordinate q = -theta (model.md: phi = 180 (pi/2 - theta)/pi)."""
+    return Polynomial(coefficients)(Polynomial([90.0, 180.0 / math.pi]))
+
+
+def thesis_path(name):
+    """A FunctionBasedPath with the project's default ("thesis") geometry for `name`: length
+    ltm (A.3)/(A.4), moment arm r (4.2)/(4.3) for the torque (OpenSim's moment arm on q is r:
+    positive for the flexor) and lengthening speed dltm/dq q' from the length's own slope, as
+    the thesis's model uses the two fits."""
+    spec = next(m for m in tomllib.loads(FOREARM.read_text())["muscle"] if m["name"] == name)
+    length = polynomial_in_q(spec["path"]["length"])
+    arm = polynomial_in_q(spec["path"]["moment_arm"])
+    slope = length.deriv()
+    path = osim.FunctionBasedPath()
+    path.setName(f"{name}_path")
+    coordinates = osim.StdVectorString()
+    coordinates.append(COORDINATE)
+    path.setCoordinatePaths(coordinates)
+    path.setLengthFunction(osim_polynomial(length))
+    path.appendMomentArmFunction(osim_polynomial(arm))
+    path.setLengtheningSpeedFunction(times_speed(slope))
+    return path
+
+
+def osim_polynomial(polynomial):
+    """An osim.PolynomialFunction (highest order first) of a numpy Polynomial."""
+    coefficients = polynomial.coef[::-1]
+    vector = osim.Vector(len(coefficients), 0.0)
+    for i, c in enumerate(coefficients):
+        vector.set(i, float(c))
+    return osim.PolynomialFunction(vector)
+
+
+def times_speed(polynomial):
+    """g(q) q' as an osim.MultivariatePolynomialFunction of (q, q'): its coefficients run
+    over the powers (i of q, j of q') with i + j <= order, i outer, j inner."""
+    order = len(polynomial.coef)  # deg g + 1
+    terms = [(i, j) for i in range(order + 1) for j in range(order + 1 - i)]
+    vector = osim.Vector(len(terms), 0.0)
+    for index, (i, j) in enumerate(terms):
+        if j == 1 and i < len(polynomial.coef):
+            vector.set(index, float(polynomial.coef[i]))
+    function = osim.MultivariatePolynomialFunction()
+    function.setDimension(2)
+    function.setOrder(order)
+    function.setCoefficients(vector)
+    return function
+
+
+def project_muscle(name, spec, ground, forearm, tendon, geometry):
+    """A DeGrooteFregly2016Muscle with the project's parameters for `name`, on the peer's
+    straight line (`geometry` "peer") or the thesis's polynomials ("thesis")."""
     fo, lo = spec["max_isometric_force"], spec["optimal_length"]
     muscle = osim.DeGrooteFregly2016Muscle()
     muscle.setName(name)
@@ -57,8 +121,11 @@ def project_muscle(name, spec, ground, forearm, tendon):
     muscle.set_optimal_fiber_length(lo)
     muscle.set_tendon_slack_length(spec["tendon_slack_length"])
     carry_project_muscle_constants(muscle, spec["damping"], tendon)
-    muscle.addNewPathPoint(f"{name}_origin", ground, osim.Vec3(*spec["origin"], 0))
-    muscle.addNewPathPoint(f"{name}_insertion", forearm, osim.Vec3(*spec["insertion"], 0))
+    if geometry == "thesis":
+        muscle.set_path(thesis_path(name))
+    else:
+        muscle.addNewPathPoint(f"{name}_origin", ground, osim.Vec3(*spec["origin"], 0))
+        muscle.addNewPathPoint(f"{name}_insertion", forearm, osim.Vec3(*spec["insertion"], 0))
     return muscle
 
 
@@ -84,7 +151,7 @@ def carry_project_muscle_constants(muscle, damping, tendon):
     muscle.set_tendon_compliance_dynamics_mode("implicit")
 
 
-def build_elbow(tendon):
+def build_elbow(tendon, geometry="peer"):
     """The peer elbow with DGF muscles, no controller (Moco supplies the excitations)."""
     model = osim.Model()
     model.setName("forearm_elbow_dgf")
@@ -107,7 +174,7 @@ def build_elbow(tendon):
     flexion.setRangeMax(math.pi)
     model.addJoint(elbow)
     for name, spec in peer.MUSCLES.items():
-        model.addForce(project_muscle(name, spec, ground, forearm, tendon))
+        model.addForce(project_muscle(name, spec, ground, forearm, tendon, geometry))
     passive = osim.ExpressionBasedCoordinateForce("flexion", peer.PASSIVE_MOMENT)
     passive.setName("passive_moment")
     model.addForce(passive)
@@ -172,7 +239,7 @@ def equilibrium(model, coordinate, q0):
                    xtol=1e-14)
     activations = scale * direction
     residual = settle(activations)
-    if abs(residual) > 1e-8 or abs(scale - 1.0) > 1e-3:
+    if abs(residual) > 1e-6 or abs(scale - 1.0) > 1e-3:  # rad/s^2: J 1e-6 ~ 1e-7 N m
         raise RuntimeError(
             f"no equilibrium at {coordinate} = {q0} rad: {result.message}, "
             f"acceleration {residual} rad/s^2, polish scale {scale}"
@@ -379,11 +446,11 @@ def plan(model, coordinate, theta_to_q, q_to_theta, spec):
     return header, rows, summarise(problem, solution, solve_seconds, total, start_state)
 
 
-def plan_elbow(theta0, theta1, duration, intervals, tol, tendon, end):
+def plan_elbow(theta0, theta1, duration, intervals, tol, tendon, end, geometry):
     """Solves the reach on the peer elbow. Returns (header, rows, summary)."""
     started = time.perf_counter()
     osim.Logger.setLevelString("error")
-    model = build_elbow(tendon)
+    model = build_elbow(tendon, geometry)
     model.initSystem()
     spec = {
         "from": theta0, "to": theta1, "duration": duration, "intervals": intervals,
@@ -391,6 +458,7 @@ def plan_elbow(theta0, theta1, duration, intervals, tol, tendon, end):
         "excitations": ["u1", "u2"], "started": started,
         "problem": {
             "model": "OpenSim peer elbow (opensim_elbow.py) with DeGrooteFregly2016Muscle",
+            "geometry": geometry,
             "angle_mapping": "theta = -q (q = /jointset/elbow/flexion)",
         },
     }
@@ -423,10 +491,16 @@ def finish(out, header, rows, summary):
 
 
 def main():
-    args = cli(__doc__.splitlines()[0]).parse_args()
+    parser = cli(__doc__.splitlines()[0])
+    parser.add_argument(
+        "--geometry", choices=("peer", "thesis"), default="peer",
+        help="peer: opensim_elbow.py's straight lines; thesis: the project's default "
+        "geometry as a FunctionBasedPath (length (A.3)/(A.4), moment arm (4.2)/(4.3))",
+    )
+    args = parser.parse_args()
     header, rows, summary = plan_elbow(
         args.theta0, args.theta1, args.duration, args.intervals, args.tol, args.tendon,
-        args.end,
+        args.end, args.geometry,
     )
     return finish(args.out, header, rows, summary)
 

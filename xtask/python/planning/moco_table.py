@@ -29,10 +29,10 @@ def cases(args):
     for direction, (start, end) in (("reach", REACH), ("reverse", REACH[::-1])):
         for tendon in args.tendons:
             for k in args.intervals:
-                name = f"elbow_{direction}_{tendon}_{args.end}_K{k}"
+                name = f"elbow_{args.geometry}_{direction}_{tendon}_{args.end}_K{k}"
                 yield name, "moco_plan.py", [
                     "--from", repr(start), "--to", repr(end), "--intervals", str(k),
-                    "--tendon", tendon, "--end", args.end,
+                    "--tendon", tendon, "--end", args.end, "--geometry", args.geometry,
                 ]
     if args.arm26 != "none":
         for tendon in args.tendons:
@@ -52,6 +52,7 @@ def main():
     parser.add_argument("--tendons", nargs="+", default=["compliant", "rigid"])
     parser.add_argument("--end", choices=("equilibrium", "rest"), default="equilibrium")
     parser.add_argument("--tol", type=float, default=1e-4)
+    parser.add_argument("--geometry", choices=("peer", "thesis"), default="peer")
     parser.add_argument("--arm26", default=os.environ.get("ARM26_OSIM", "none"),
                         help="arm26.osim, default $ARM26_OSIM; 'none' skips it")
     args = parser.parse_args()
