@@ -2,8 +2,8 @@
 
 For each repeat and each mesh size K, runs the project's planner and then Moco (moco_plan.py
 in the OpenSim venv), each as a subprocess writing PLAN.csv + PLAN.json, and reads the
-solve time from the JSON (solve_seconds: each solver's own timing of its NLP solve alone),
-with iterations, objective and status. Both are single-threaded (moco_plan.py pins Moco's
+solve time from the JSON (solve_seconds: each solver's own timing of its NLP solve alone;
+solve_cpu_seconds too where the JSON has it), with iterations, objective and status. Both are single-threaded (moco_plan.py pins Moco's
 `parallel` to 0); other sessions may share the cores, so the CPU model and the load averages
 at the start and the end are written too.
 
@@ -130,6 +130,7 @@ def figures(runs):
             "max": max(times),
             "all": times,
         },
+        "solve_cpu_seconds": [r.get("solve_cpu_seconds") for r in runs],
         "iterations": [r.get("iterations") for r in runs],
         "objective": last.get("objective"),
         "status": [r.get("status") for r in runs],

@@ -38,6 +38,7 @@ import argparse
 import csv
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -319,13 +320,15 @@ def configure(study, intervals, tol):
 
 
 def solve(study):
-    """(solution, wall seconds of solve() alone); a failed solution is unsealed."""
-    start = time.perf_counter()
+    """(solution, wall seconds, CPU seconds of this process, both of solve() alone); a
+    failed solution is unsealed. The CPU time is the figure less disturbed when other work
+    shares the cores (solve() is single-threaded with parallel = 0)."""
+    start, cpu = time.perf_counter(), time.process_time()
     solution = study.solve()
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
     if solution.isSealed():
         solution.unseal()
-    return solution, seconds
+    return solution, seconds, cpu
 
 
 def muscle_outputs(study, solution, muscles):
@@ -419,7 +422,7 @@ def plan(model, coordinate, theta_to_q, q_to_theta, spec):
     study = pose(model, coordinate, q0, q1, spec["duration"], activations, forces,
                  spec["tendon"], spec["end"])
     configure(study, spec["intervals"], spec["tol"])
-    solution, solve_seconds = solve(study)
+    solution, solve_seconds, solve_cpu = solve(study)
     total = time.perf_counter() - spec["started"]
     header, rows = plan_rows(study, solution, model, coordinate,
                              lambda q, qd: (q_to_theta(q), -qd), spec["order"],
@@ -443,7 +446,10 @@ def plan(model, coordinate, theta_to_q, q_to_theta, spec):
         "activation": activations,
         "normalized_tendon_force": forces,
     }
-    return header, rows, summarise(problem, solution, solve_seconds, total, start_state)
+    summary = summarise(problem, solution, solve_seconds, total, start_state)
+    summary["solve_cpu_seconds"] = solve_cpu
+    summary["loadavg"] = list(os.getloadavg())
+    return header, rows, summary
 
 
 def plan_elbow(theta0, theta1, duration, intervals, tol, tendon, end, geometry):

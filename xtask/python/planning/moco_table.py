@@ -75,6 +75,7 @@ def main():
         rows.append({
             "case": name,
             "solve_seconds": summary["solve_seconds"],
+            "solve_cpu_seconds": summary.get("solve_cpu_seconds"),
             "process_seconds": time.perf_counter() - start,
             "iterations": summary["iterations"],
             "objective": summary["objective"],
@@ -83,13 +84,15 @@ def main():
         })
         print(f"{name}: {rows[-1]['solve_seconds']:.2f} s", file=sys.stderr)
     load["end"] = list(os.getloadavg())
-    lines = ["| case | solve s | iterations | objective | status | load (1 min) |",
-             "|---|---|---|---|---|---|"]
+    lines = ["| case | solve s (wall) | solve s (CPU) | iterations | objective | status | "
+             "load (1 min) |", "|---|---|---|---|---|---|---|"]
     for row in rows:
         if "error" in row:
-            lines.append(f"| {row['case']} | failed | | | | |")
+            lines.append(f"| {row['case']} | failed | | | | | |")
             continue
-        lines.append(f"| {row['case']} | {row['solve_seconds']:.2f} | {row['iterations']} | "
+        cpu = row["solve_cpu_seconds"]
+        cpu = "" if cpu is None else f"{cpu:.2f}"
+        lines.append(f"| {row['case']} | {row['solve_seconds']:.2f} | {cpu} | {row['iterations']} | "
                      f"{row['objective']:.6g} | {row['status']} | {row['loadavg'][0]:.2f} |")
     (directory / "moco_table.md").write_text("\n".join(lines) + "\n")
     (directory / "moco_table.json").write_text(
