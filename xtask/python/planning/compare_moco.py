@@ -13,7 +13,7 @@ two angle trajectories (degrees, both resampled by linear interpolation on a uni
 and the speed ratio (Moco's median solve time over the project's).
 
 Command templates (Python format fields: {K}, {tol}, {dir}, {theta0}, {theta1}, {duration},
-{rep}, {python} = --moco-python); the project's default is the planned command. Until it
+{rep}, {python} = --moco-python, {tendon}, {geometry}); the project's default is the planned command. Until it
 exists, test with any command that writes the plan files, e.g. a second Moco run:
 
   python3 xtask/python/planning/compare_moco.py --dir target/compare \\
@@ -42,7 +42,8 @@ PROJECT_CMD = (
 )
 PROJECT_OUT = "{dir}/project_{K}.csv"
 MOCO_CMD = (
-    "{python} " + str(HERE / "moco_plan.py") + " --tendon {tendon} --from {theta0} "
+    "{python} " + str(HERE / "moco_plan.py") + " --tendon {tendon} --geometry {geometry} "
+    "--from {theta0} "
     "--to {theta1} --duration {duration} --intervals {K} --tol {tol} "
     "--out {dir}/moco_{K}.csv"
 )
@@ -151,7 +152,7 @@ def compare(args):
             fields = {
                 "K": k, "tol": args.tol, "dir": directory, "theta0": args.theta0,
                 "theta1": args.theta1, "duration": args.duration, "rep": rep,
-                "python": args.moco_python, "tendon": args.tendon,
+                "python": args.moco_python, "tendon": args.tendon, "geometry": args.geometry,
             }
             for solver, command, out in (
                 ("project", args.project_cmd, args.project_out),
@@ -177,7 +178,8 @@ def compare(args):
     return {
         "problem": {
             "from": args.theta0, "to": args.theta1, "duration": args.duration,
-            "tol": args.tol, "moco_tendon": args.tendon, "repeats": args.repeats,
+            "tol": args.tol, "moco_tendon": args.tendon, "moco_geometry": args.geometry,
+            "repeats": args.repeats,
         },
         "commands": {"project": args.project_cmd, "moco": args.moco_cmd},
         "machine_start": start,
@@ -227,6 +229,8 @@ def main():
     parser.add_argument("--duration", type=float, default=0.5)
     parser.add_argument("--tendon", choices=("compliant", "rigid"), default="compliant",
                         help="Moco's tendon")
+    parser.add_argument("--geometry", choices=("peer", "thesis"), default="peer",
+                        help="Moco's muscle paths (moco_plan.py --geometry)")
     parser.add_argument("--project-cmd", default=PROJECT_CMD)
     parser.add_argument("--project-out", default=PROJECT_OUT,
                         help="the plan CSV the project's command writes (template)")
