@@ -11,7 +11,8 @@ MocoCasADiSolver poses the contract's problem (/work/plan/issue17_contract.md):
   src/operating_point.rs), the initial excitation free;
 - end held at rest: theta(T), velocity 0, and endpoint constraints for the rest of
   f(x(T), u(T)) = 0: joint acceleration 0, excitation = activation (da/dt = 0) and, with
-  compliant tendons, fibre velocity 0 (dFt/dt = 0);
+  compliant tendons, fibre velocity 0 (dFt/dt = 0); --end rest keeps only theta(T) and
+  velocity 0 (the setup of the issue's first Moco figures);
 - cost: MocoControlGoal, weight 1, the integral of the summed squared excitations, not
   divided by the duration;
 - Hermite-Simpson on K uniform mesh intervals, IPOPT with a limited-memory Hessian,
@@ -28,7 +29,9 @@ Angles: the peer's coordinate q is flexion, q = -theta (theta of model.md), so t
 -pi/4 is q 0 -> +pi/4; the CSV is written back in theta.
 
 The plan CSV and JSON follow the contract's format; the JSON's solve_seconds is the wall time
-of MocoStudy.solve() alone. Run with the OpenSim venv:
+of MocoStudy.solve() alone, solve_cpu_seconds its CPU time. Moco leaves a file
+delete_this_to_stop_optimization_*.txt in the working directory while it solves (it is
+removed at the end; a killed solve leaves it). Run with the OpenSim venv:
 
   /work/opensim-venv/bin/python xtask/python/planning/moco_plan.py \
       --from 0 --to -0.7854 --duration 0.5 --intervals 50 --tol 1e-4 --out target/moco.csv
