@@ -188,6 +188,17 @@ def compare(args):
     }
 
 
+def median_cpu(figures_of_one):
+    """Median CPU seconds of the solves, None where a JSON lacks them."""
+    cpu = figures_of_one["solve_cpu_seconds"]
+    return None if None in cpu else statistics.median(cpu)
+
+
+def fmt(value, spec=".3f"):
+    """A number for the table, or "n/a"."""
+    return "n/a" if value is None else format(value, spec)
+
+
 def markdown(report):
     """The report's table."""
     p, start, end = report["problem"], report["machine_start"], report["machine_end"]
@@ -198,8 +209,9 @@ def markdown(report):
         f"{', '.join(f'{x:.2f}' for x in start['loadavg'])}, at end "
         f"{', '.join(f'{x:.2f}' for x in end['loadavg'])}.",
         "",
-        "| K | solver | solve s median (min-max) | iterations | objective | status |",
-        "|---|---|---|---|---|---|",
+        "| K | solver | solve s median (min-max) | CPU s median | iterations | objective | "
+        "status |",
+        "|---|---|---|---|---|---|---|",
     ]
     for row in report["rows"]:
         for name in ("project", "moco"):
@@ -207,14 +219,17 @@ def markdown(report):
             s = f["solve_seconds"]
             lines.append(
                 f"| {row['intervals']} | {name} | {s['median']:.3f} ({s['min']:.3f}-"
-                f"{s['max']:.3f}) | {'/'.join(str(i) for i in f['iterations'])} | "
+                f"{s['max']:.3f}) | {fmt(median_cpu(f))} | "
+                f"{'/'.join(str(i) for i in f['iterations'])} | "
                 f"{f['objective']:.6g} | {'/'.join(sorted(set(map(str, f['status']))))} |"
             )
-    lines += ["", "| K | RMS angle difference (deg) | speed ratio (Moco / project) |",
-              "|---|---|---|"]
+    lines += ["", "| K | RMS angle difference (deg) | speed ratio (Moco / project), wall | "
+              "CPU |", "|---|---|---|---|"]
     for row in report["rows"]:
+        project, moco = median_cpu(row["project"]), median_cpu(row["moco"])
+        cpu_ratio = moco / project if project and moco else None
         lines.append(f"| {row['intervals']} | {row['rms_angle_difference_deg']:.4f} | "
-                     f"{row['speed_ratio']:.2f} |")
+                     f"{row['speed_ratio']:.2f} | {fmt(cpu_ratio, '.2f')} |")
     return "\n".join(lines) + "\n"
 
 
