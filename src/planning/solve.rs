@@ -17,6 +17,8 @@ const MAX_ITERATIONS: i32 = 3000;
 /// The largest (Ft/Fo)(σ/σ_nominal) a plan may keep: a slack rate of 1 % of σ_nominal at a
 /// force of 1e-7 Fo.
 const COMPLEMENTARITY_TOLERANCE: f64 = 1e-9;
+/// The taut phase's iteration limit: it converges in a few dozen or not at all.
+const MAX_TAUT_ITERATIONS: i32 = 500;
 /// The smallest Ft/Fo at which a tendon of the taut optimum counts as off its bound.
 const TAUT_MARGIN: f64 = 1e-6;
 /// Where raising ρ stops: beyond it the scaled problem's conditioning goes.
@@ -124,34 +126,62 @@ pub fn plan<const N: usize, const M: usize>(
     // optimum is the movement's. Otherwise the slack phase goes on from it: started there,
     // the penalised problem finds the slack phases next to it (started cold it falls into
     // costlier local minima), and it is kept only where it costs less.
-    nlp.allow_slack(false);
-    let taut = ipopt::solve(&nlp, &w0, options);
-    let mut solve_seconds = taut.seconds;
-    let mut iterations = taut.iterations;
-    if !taut.converged() {
-        let reason = match end {
-            Err(e) => format!(", and the end posture cannot be held: {e}"),
-            Ok(_) => String::new(),
+    // A tendon slack at the start cannot follow its path taut: no taut phase then.
+    let slack_at_start = (0..M)
+        .any(|i| start.state.tendon_force[i] <= TAUT_MARGIN * p.muscles[i].max_isometric_force);
+    let (mut solve_seconds, mut iterations) = (0.0, 0);
+    let mut solution = None;
+    if !slack_at_start {
+        nlp.allow_slack(false);
+        let taut_options = Options {
+            max_iterations: MAX_TAUT_ITERATIONS,
+            ..options
         };
-        return Err(PlanError::NoSolution {
-            status: status_name(taut.status),
-            iterations,
-            reason,
-        });
+        let taut = ipopt::solve(&nlp, &w0, taut_options);
+        solve_seconds += taut.seconds;
+        iterations += taut.iterations;
+        nlp.allow_slack(true);
+        solution = Some(taut).filter(ipopt::Solution::converged);
     }
-    nlp.allow_slack(true);
-    let mut solution = taut;
-    if nlp.smallest_relative_force(&solution.w) <= TAUT_MARGIN {
-        let slack = solve_with_slack(&mut nlp, &solution.w, warm);
+    let needs_slack = solution
+        .as_ref()
+        .is_none_or(|s| nlp.smallest_relative_force(&s.w) <= TAUT_MARGIN);
+    if needs_slack {
+        let (from, first) = match &solution {
+            Some(s) => (s.w.clone(), warm),
+            None => (w0, options),
+        };
+        let slack = solve_with_slack(&mut nlp, &from, first, warm);
         solve_seconds += slack.seconds;
         iterations += slack.iterations;
-        if let Some(s) = slack
-            .solution
-            .filter(|s| nlp.cost(&s.w) < nlp.cost(&solution.w))
-        {
-            solution = s;
+        match slack.solution {
+            Some(s)
+                if solution
+                    .as_ref()
+                    .is_none_or(|t| nlp.cost(&s.w) < nlp.cost(&t.w)) =>
+            {
+                solution = Some(s)
+            }
+            Some(_) => {}
+            None if solution.is_some() => {}
+            None => {
+                let reason = match end {
+                    Err(e) => format!(", and the end posture cannot be held: {e}"),
+                    Ok(_) if matches!(slack.status, 0 | 1) => format!(
+                        ", but only with a taut tendon shortening at no change of force \
+                         (complementarity unmet up to ρ = {MAX_COMPLEMENTARITY_WEIGHT:e})"
+                    ),
+                    Ok(_) => String::new(),
+                };
+                return Err(PlanError::NoSolution {
+                    status: status_name(slack.status),
+                    iterations,
+                    reason,
+                });
+            }
         }
     }
+    let solution = solution.expect("a converged solve or an error above");
     let residual = nlp.complementarity_residual(&solution.w);
     let w = &solution.w;
     let mut movement = Movement {
@@ -230,30 +260,37 @@ fn initial_guess<const N: usize, const M: usize>(
 /// The solves of the slack phase: the solution, if one is complementary, and their cost.
 struct SlackPhase {
     solution: Option<ipopt::Solution>,
+    /// IPOPT's status of the last solve.
+    status: i32,
     seconds: f64,
     iterations: u32,
 }
 
-/// From the taut optimum `start`, the slack rates free under the complementarity penalty,
-/// raising ρ tenfold until the penalty is exact (a taut tendon with σ > 0 would shorten
-/// without its force changing).
+/// From `start` (the taut optimum, or the first guess with `first` options), the slack rates
+/// free under the complementarity penalty, raising ρ tenfold until the penalty is exact (a
+/// taut tendon with σ > 0 would shorten without its force changing), each later solve warm.
 fn solve_with_slack<const N: usize, const M: usize>(
     nlp: &mut Transcription<N, M>,
     start: &[f64],
-    options: Options,
+    first: Options,
+    warm: Options,
 ) -> SlackPhase {
     let mut weight = COMPLEMENTARITY_WEIGHT;
     let mut phase = SlackPhase {
         solution: None,
+        status: 0,
         seconds: 0.0,
         iterations: 0,
     };
     let mut from = start.to_vec();
+    let mut options = first;
     while weight <= MAX_COMPLEMENTARITY_WEIGHT {
         nlp.set_complementarity_weight(weight);
         let s = ipopt::solve(nlp, &from, options);
+        options = warm;
         phase.seconds += s.seconds;
         phase.iterations += s.iterations;
+        phase.status = s.status;
         if !s.converged() {
             break;
         }

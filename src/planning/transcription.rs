@@ -179,7 +179,9 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
     fn excitation_nodes(&self, point: usize) -> [(usize, f64); 2] {
         match self.problem.scheme {
             Scheme::Trapezoidal => [(point, 1.0), (point, 0.0)],
-            Scheme::HermiteSimpson if point.is_multiple_of(2) => [(point / 2, 1.0), (point / 2, 0.0)],
+            Scheme::HermiteSimpson if point.is_multiple_of(2) => {
+                [(point / 2, 1.0), (point / 2, 0.0)]
+            }
             Scheme::HermiteSimpson => [(point / 2, 0.5), (point / 2 + 1, 0.5)],
         }
     }
