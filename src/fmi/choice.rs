@@ -131,6 +131,35 @@ impl Choice for Initialization {
     };
 }
 
+/// The controller's gains along a planned movement.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MovementGains {
+    /// The time-varying LQR of the linearisation along the plan.
+    #[default]
+    TimeVarying,
+    /// The gain schedule's at the plan's angle.
+    Scheduled,
+}
+
+impl Choice for MovementGains {
+    const ALL: &'static [Self] = &[Self::TimeVarying, Self::Scheduled];
+    const ENUMERATION: Enumeration = Enumeration {
+        name: "MovementGains",
+        description: "The feedback gains along a planned movement",
+        items: &[
+            (
+                "time_varying",
+                "the finite-horizon LQR of the linearisation along the plan (discrete Riccati \
+                 recursion backward from the infinite-horizon design at its end)",
+            ),
+            (
+                "scheduled",
+                "the gain schedule's gains at the plan's angle (schedule.* grid)",
+            ),
+        ],
+    };
+}
+
 impl Default for Strategy {
     /// Q = CᵀC, the controller FMU's default.
     fn default() -> Self {
@@ -207,6 +236,10 @@ mod tests {
             Initialization::Equilibrium => "equilibrium",
             Initialization::RestSlack => "rest_slack",
             Initialization::Explicit => "explicit",
+        });
+        round_trips::<MovementGains>(|c| match c {
+            MovementGains::TimeVarying => "time_varying",
+            MovementGains::Scheduled => "scheduled",
         });
     }
 

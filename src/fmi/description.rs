@@ -93,6 +93,8 @@ pub enum Kind {
     Boolean { start: bool },
     /// An integer in [min, max] (FMI 2 Integer: the range must fit in 32 bits).
     Int64 { start: i64, min: i64, max: i64 },
+    /// Text (UTF-8), copied into the instance when set.
+    String { start: &'static str },
 }
 
 /// One variable of an FMU's table.
@@ -112,7 +114,10 @@ impl Variable {
     pub fn min(&self) -> Option<f64> {
         match self.kind {
             Kind::Float64 { min, .. } => min,
-            Kind::Enumeration { .. } | Kind::Boolean { .. } | Kind::Int64 { .. } => None,
+            Kind::Enumeration { .. }
+            | Kind::Boolean { .. }
+            | Kind::Int64 { .. }
+            | Kind::String { .. } => None,
         }
     }
 
@@ -120,7 +125,10 @@ impl Variable {
     pub fn max(&self) -> Option<f64> {
         match self.kind {
             Kind::Float64 { max, .. } => max,
-            Kind::Enumeration { .. } | Kind::Boolean { .. } | Kind::Int64 { .. } => None,
+            Kind::Enumeration { .. }
+            | Kind::Boolean { .. }
+            | Kind::Int64 { .. }
+            | Kind::String { .. } => None,
         }
     }
 }
@@ -593,14 +601,19 @@ fn variable_xml(v: &Variable, derivative: Option<u32>) -> String {
         Kind::Int64 { start, min, max } => {
             format!("    <Int64 {attributes} min=\"{min}\" max=\"{max}\" start=\"{start}\"/>\n")
         }
+        // FMI 3 gives a String's start as a child element (2.4.7.6).
+        Kind::String { start } => format!(
+            "    <String {attributes}>\n      <Start value=\"{}\"/>\n    </String>\n",
+            e(start)
+        ),
     }
 }
 
 /// A ScalarVariable of the FMI 2 model description. The FMI 3 causalities, variabilities
 /// and initial values all exist in FMI 2.0 with the same meaning (2.2.7: the independent
 /// variable without start, parameters exact, calculated parameters and outputs calculated,
-/// inputs with a start and no initial); Float64 is Real, Int64 Integer, an Enumeration and
-/// a Boolean keep their types.
+/// inputs with a start and no initial); Float64 is Real, Int64 Integer, an Enumeration, a
+/// Boolean and a String keep their types.
 /// `derivative`: the index of the state it is the derivative of.
 fn fmi2_variable_xml(v: &Variable, derivative: Option<usize>) -> String {
     let e = xml_escape;
@@ -652,6 +665,9 @@ fn fmi2_variable_xml(v: &Variable, derivative: Option<usize>) -> String {
                 x,
                 r#"      <Integer min="{min}" max="{max}" start="{start}"/>"#
             );
+        }
+        Kind::String { start } => {
+            let _ = writeln!(x, r#"      <String start="{}"/>"#, e(start));
         }
     }
     x.push_str("    </ScalarVariable>\n");

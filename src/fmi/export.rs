@@ -186,7 +186,7 @@ pub mod reason {
     pub const SCHEDULED_EXECUTION: &str = "a Scheduled Execution function";
 }
 
-/// fmi3Get{Float64, Int64, Boolean} (`values` a `*mut T`) and fmi3Set{…} (a
+/// fmi3Get{Float64, Int64, Boolean, String} (`values` a `*mut T`) and fmi3Set{…} (a
 /// `*const T`): `call` on the value references and values, checked for null.
 ///
 /// # Safety
@@ -543,6 +543,8 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@values $model, fmi3SetInt64, fmi3SetInt64TYPE, *const fmi3Int64, Instance::set_int64);
         $crate::export_fmi3!(@values $model, fmi3GetBoolean, fmi3GetBooleanTYPE, *mut fmi3Boolean, Instance::get_boolean);
         $crate::export_fmi3!(@values $model, fmi3SetBoolean, fmi3SetBooleanTYPE, *const fmi3Boolean, Instance::set_boolean);
+        $crate::export_fmi3!(@values $model, fmi3GetString, fmi3GetStringTYPE, *mut fmi3String, Instance::get_string);
+        $crate::export_fmi3!(@values $model, fmi3SetString, fmi3SetStringTYPE, *const fmi3String, $crate::fmi::boundary::set_strings);
 
         $crate::export_fmi3!(@no_type $model, fmi3GetFloat32, fmi3GetFloat32TYPE, *mut fmi3Float32, GET);
         $crate::export_fmi3!(@no_type $model, fmi3GetInt8, fmi3GetInt8TYPE, *mut fmi3Int8, GET);
@@ -552,7 +554,6 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@no_type $model, fmi3GetInt32, fmi3GetInt32TYPE, *mut fmi3Int32, GET);
         $crate::export_fmi3!(@no_type $model, fmi3GetUInt32, fmi3GetUInt32TYPE, *mut fmi3UInt32, GET);
         $crate::export_fmi3!(@no_type $model, fmi3GetUInt64, fmi3GetUInt64TYPE, *mut fmi3UInt64, GET);
-        $crate::export_fmi3!(@no_type $model, fmi3GetString, fmi3GetStringTYPE, *mut fmi3String, GET);
         $crate::export_fmi3!(@no_type $model, fmi3SetFloat32, fmi3SetFloat32TYPE, *const fmi3Float32, SET);
         $crate::export_fmi3!(@no_type $model, fmi3SetInt8, fmi3SetInt8TYPE, *const fmi3Int8, SET);
         $crate::export_fmi3!(@no_type $model, fmi3SetUInt8, fmi3SetUInt8TYPE, *const fmi3UInt8, SET);
@@ -561,7 +562,6 @@ macro_rules! export_fmi3 {
         $crate::export_fmi3!(@no_type $model, fmi3SetInt32, fmi3SetInt32TYPE, *const fmi3Int32, SET);
         $crate::export_fmi3!(@no_type $model, fmi3SetUInt32, fmi3SetUInt32TYPE, *const fmi3UInt32, SET);
         $crate::export_fmi3!(@no_type $model, fmi3SetUInt64, fmi3SetUInt64TYPE, *const fmi3UInt64, SET);
-        $crate::export_fmi3!(@no_type $model, fmi3SetString, fmi3SetStringTYPE, *const fmi3String, SET);
         $crate::export_fmi3!(@no_type $model, fmi3GetBinary, fmi3GetBinaryTYPE, (_sizes: *mut usize, _values: *mut fmi3Binary, _n_values: usize), GET);
         $crate::export_fmi3!(@no_type $model, fmi3SetBinary, fmi3SetBinaryTYPE, (_sizes: *const usize, _values: *const fmi3Binary, _n_values: usize), SET);
 

@@ -572,11 +572,11 @@ macro_rules! export_fmi2 {
             $crate::export_fmi2!(@values fmi2GetReal, fmi2GetRealTYPE, *mut fmi2Real, Instance::get_float64);
             $crate::export_fmi2!(@values fmi2GetInteger, fmi2GetIntegerTYPE, *mut fmi2Integer, x::get_integers);
             $crate::export_fmi2!(@values fmi2GetBoolean, fmi2GetBooleanTYPE, *mut fmi2Boolean, x::get_booleans);
-            $crate::export_fmi2!(@no_type fmi2GetString, fmi2GetStringTYPE, *mut fmi2String, x::GET);
+            $crate::export_fmi2!(@values fmi2GetString, fmi2GetStringTYPE, *mut fmi2String, Instance::get_string);
             $crate::export_fmi2!(@values fmi2SetReal, fmi2SetRealTYPE, *const fmi2Real, Instance::set_float64);
             $crate::export_fmi2!(@values fmi2SetInteger, fmi2SetIntegerTYPE, *const fmi2Integer, x::set_integers);
             $crate::export_fmi2!(@values fmi2SetBoolean, fmi2SetBooleanTYPE, *const fmi2Boolean, x::set_booleans);
-            $crate::export_fmi2!(@no_type fmi2SetString, fmi2SetStringTYPE, *const fmi2String, allowed::SET);
+            $crate::export_fmi2!(@values fmi2SetString, fmi2SetStringTYPE, *const fmi2String, $crate::fmi::boundary::set_strings);
 
             $crate::export_fmi2!(@shared fmi2GetFMUstate, fmi2GetFMUstateTYPE, get_fmu_state(state: *mut fmi2FMUstate));
             $crate::export_fmi2!(@shared fmi2SetFMUstate, fmi2SetFMUstateTYPE, set_fmu_state(state: fmi2FMUstate));

@@ -93,6 +93,13 @@ pub trait Model: Clone + 'static {
         self.set_float64(vr, f64::from(u8::from(value)));
     }
 
+    /// The text of a String variable; the layer asks only a model whose table has some.
+    fn string(&self, _vr: u32) -> &str {
+        ""
+    }
+
+    fn set_string(&mut self, _vr: u32, _text: &str) {}
+
     /// Computes the initial state from the parameters at `start_time`; the error names the
     /// offending parameter or the reason.
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String>;

@@ -38,7 +38,8 @@ pub enum Stored {
     Control(Control),
 }
 
-/// The controller's reference inputs and its integral-action, scheduling and delay settings.
+/// The controller's reference inputs, its integral-action, scheduling and delay settings and
+/// the planned movement it plays.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Control {
     ReferenceAngle,
@@ -54,10 +55,15 @@ pub enum Control {
     FeedbackDelay,
     Predictor,
     ModelFollowing,
+    /// The plan file's path (a String).
+    MovementFile,
+    MovementStart,
+    /// The gains along a plan (an enumeration).
+    MovementGains,
 }
 
 impl Control {
-    pub const ALL: [Self; 13] = [
+    pub const ALL: [Self; 16] = [
         Self::ReferenceAngle,
         Self::ReferenceVelocity,
         Self::Tracking,
@@ -71,6 +77,9 @@ impl Control {
         Self::FeedbackDelay,
         Self::Predictor,
         Self::ModelFollowing,
+        Self::MovementFile,
+        Self::MovementStart,
+        Self::MovementGains,
     ];
 }
 
@@ -365,6 +374,7 @@ pub fn misfit(row: &Row) -> Option<String> {
                 | Stored::Geometry
                 | Stored::Initialization
                 | Stored::Strategy
+                | Stored::Control(Control::MovementGains)
         )
     );
     if !fits {

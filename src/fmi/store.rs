@@ -5,11 +5,13 @@ use super::rows::{Stored, Table};
 use crate::codec::{Reader, Writer};
 
 /// One value per row of the table (computed rows' entries unused), enumerations and Int64
-/// values as their FMI value, Booleans as 0 or 1.
+/// values as their FMI value, Booleans as 0 or 1; the String rows' texts beside them.
 #[derive(Clone)]
 pub struct Store {
     table: &'static Table,
     values: Vec<f64>,
+    /// The text of each String row (its position in the table), in table order.
+    texts: Vec<(usize, String)>,
 }
 
 impl std::fmt::Debug for Store {
@@ -18,6 +20,7 @@ impl std::fmt::Debug for Store {
         f.debug_struct("Store")
             .field("table", &model)
             .field("values", &self.values)
+            .field("texts", &self.texts)
             .finish()
     }
 }
@@ -32,9 +35,46 @@ impl Store {
                 Kind::Float64 { start, .. } => start.unwrap_or(0.0),
                 Kind::Enumeration { start, .. } | Kind::Int64 { start, .. } => start as f64,
                 Kind::Boolean { start } => f64::from(u8::from(start)),
+                Kind::String { .. } => 0.0,
             })
             .collect();
-        Self { table, values }
+        let texts = table
+            .rows
+            .iter()
+            .enumerate()
+            .filter_map(|(k, r)| match r.variable.kind {
+                Kind::String { start } => Some((k, start.to_string())),
+                _ => None,
+            })
+            .collect();
+        Self {
+            table,
+            values,
+            texts,
+        }
+    }
+
+    /// The text of a stored String variable.
+    pub fn text(&self, stored: Stored) -> &str {
+        self.text_at(self.table.slot(stored))
+    }
+
+    /// The text of the String row at `position`.
+    pub fn text_at(&self, position: usize) -> &str {
+        &self.texts[self.text_index(position)].1
+    }
+
+    /// Sets the String row at `position`.
+    pub fn set_text_at(&mut self, position: usize, text: &str) {
+        let k = self.text_index(position);
+        self.texts[k].1 = text.to_string();
+    }
+
+    fn text_index(&self, position: usize) -> usize {
+        self.texts
+            .iter()
+            .position(|(k, _)| *k == position)
+            .expect("the layer checked that the row is a String")
     }
 
     /// The value of a stored Float64 variable.
@@ -68,7 +108,8 @@ impl Store {
         matches!(self.table.rows[k].variable.kind, Kind::Enumeration { .. })
     }
 
-    /// The Float64 values (0 for enumerations), then one byte per enumeration in table order.
+    /// The Float64 values (0 for enumerations), then one byte per enumeration in table order,
+    /// then the texts of the String rows (UTF-8, length first).
     pub fn encode(&self, w: &mut Writer) {
         for (k, &value) in self.values.iter().enumerate() {
             w.f64(if self.is_enumeration(k) { 0.0 } else { value });
@@ -78,13 +119,16 @@ impl Store {
                 w.u8(u8::try_from(value as i64).expect("enumeration items are few"));
             }
         }
+        for (_, text) in &self.texts {
+            w.bytes(text.as_bytes());
+        }
     }
 
     /// Reads what [`Store::encode`] wrote into a store of the same table. A blob with an
     /// intact checksum can still hold values fmi3SetFloat64 would refuse (a foreign or
     /// crafted writer): every value must be finite, every parameter and input within its
-    /// range, every Boolean 0 or 1, every Int64 a whole number in its range, and every
-    /// enumeration value an item of its type.
+    /// range, every Boolean 0 or 1, every Int64 a whole number in its range, every
+    /// enumeration value an item of its type, and every text UTF-8.
     pub fn decode(&self, r: &mut Reader) -> Result<Self, String> {
         let malformed = |e: crate::codec::Malformed| e.0.to_string();
         let mut store = self.clone();
@@ -121,6 +165,12 @@ impl Store {
                 return Err(format!("{} = {value} is no item", declared_type.name));
             }
             store.values[k] = value as f64;
+        }
+        for (k, text) in &mut store.texts {
+            let bytes = r.bytes().map_err(malformed)?;
+            *text = std::str::from_utf8(bytes)
+                .map_err(|_| format!("{} is not UTF-8", self.table.rows[*k].variable.name))?
+                .to_string();
         }
         Ok(store)
     }

@@ -63,6 +63,9 @@ pub struct Instance<M: Model, S: Sink> {
     time: f64,
     /// Whether the model holds the initial state of the current parameters.
     initialized: bool,
+    /// The texts the last fmi3GetString or fmi2GetString returned: their pointers stay
+    /// valid until the next such call (FMI 3.0, 2.2.6.1; FMI 2.0, 2.1.7).
+    returned_strings: Vec<std::ffi::CString>,
 }
 
 impl<M: Model, S: Sink> Instance<M, S> {
@@ -130,6 +133,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             stop_time: None,
             time: 0.0,
             initialized: true,
+            returned_strings: Vec::new(),
         };
         instance.trace(format_args!("{function}: {name} instantiated"));
         Ok(instance)

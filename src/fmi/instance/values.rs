@@ -1,5 +1,5 @@
-//! Getting and setting values (fmi3Get/SetFloat64, Int64 and Boolean, fmi2Get/SetReal,
-//! Integer and Boolean): the checks of value references, types, counts, causality, state and
+//! Getting and setting values (fmi3Get/SetFloat64, Int64, Boolean and String,
+//! fmi2Get/SetReal, Integer, Boolean and String): the checks of value references, types, counts, causality, state and
 //! range before a value reaches the model.
 
 use super::logging::Sink;
@@ -23,6 +23,7 @@ enum Access {
     /// Int64 (FMI 2: Integer): the Int64 and Enumeration variables.
     Integer,
     Boolean,
+    String,
 }
 
 impl Access {
@@ -31,6 +32,7 @@ impl Access {
             Kind::Float64 { .. } => Self::Float,
             Kind::Enumeration { .. } | Kind::Int64 { .. } => Self::Integer,
             Kind::Boolean { .. } => Self::Boolean,
+            Kind::String { .. } => Self::String,
         }
     }
 }
@@ -43,6 +45,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             Kind::Enumeration { .. } => self.names().enumeration_type,
             Kind::Int64 { .. } => self.names().integer_type,
             Kind::Boolean { .. } => "Boolean",
+            Kind::String { .. } => "String",
         }
     }
 
@@ -338,6 +341,61 @@ impl<M: Model, S: Sink> Instance<M, S> {
                 self.initialized = false;
             }
         }
+        Status::Ok
+    }
+
+    /// fmi3GetString, fmi2GetString: the texts are copied into the instance, and `values`
+    /// point into those copies until the next call.
+    pub fn get_string(&mut self, vrs: &[u32], values: &mut [*const std::ffi::c_char]) -> Status {
+        let f = self.names().get_string;
+        if let Err(status) = self.before_get(f, vrs) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
+            return status;
+        }
+        let mut texts = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            if let Err(status) = self.variable(f, vr, Access::String) {
+                return status;
+            }
+            let text = std::ffi::CString::new(self.model.string(vr))
+                .expect("set_string refuses texts with a NUL");
+            texts.push(text);
+        }
+        for (value, text) in values.iter_mut().zip(&texts) {
+            *value = text.as_ptr();
+        }
+        self.returned_strings = texts;
+        Status::Ok
+    }
+
+    /// fmi3SetString, fmi2SetString: every value reference and text is checked before any
+    /// is applied; the texts are copied.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
+        let f = self.names().set_string;
+        if let Err(status) = self.check(f, allowed::SET) {
+            return status;
+        }
+        if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
+            return status;
+        }
+        for (&vr, text) in vrs.iter().zip(values) {
+            let v = match self.variable(f, vr, Access::String) {
+                Ok(v) => v,
+                Err(status) => return status,
+            };
+            if let Err(status) = self.settable(f, v) {
+                return status;
+            }
+            if text.contains('\0') {
+                return self.error(format!("{f}: {} = {text:?} contains a NUL", v.name));
+            }
+        }
+        for (&vr, text) in vrs.iter().zip(values) {
+            self.model.set_string(vr, text);
+        }
+        self.initialized = false;
         Status::Ok
     }
 }

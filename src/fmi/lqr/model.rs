@@ -353,6 +353,15 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         self.set_float64(vr, value as f64);
     }
 
+    fn string(&self, vr: u32) -> &str {
+        self.store.text_at(Self::table().checked_position(vr))
+    }
+
+    fn set_string(&mut self, vr: u32, text: &str) {
+        let k = Self::table().checked_position(vr);
+        self.store.set_text_at(k, text);
+    }
+
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
         ((self.design, self.schedule), self.model_laws, self.params) =
             designs::<S, M, N>(&self.store)?;

@@ -196,6 +196,11 @@ impl Rows {
         self.fixed(stored, name, description, Kind::Int64 { start, min, max });
     }
 
+    /// A fixed String parameter.
+    pub fn text(&mut self, stored: Stored, name: &str, description: &str, start: &'static str) {
+        self.fixed(stored, name, description, Kind::String { start });
+    }
+
     /// A fixed parameter of `kind`, set exactly.
     fn fixed(&mut self, stored: Stored, name: &str, description: &str, kind: Kind) {
         let (causality, variability, initial) = PARAMETER;

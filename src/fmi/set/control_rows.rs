@@ -1,8 +1,10 @@
 //! The controller's rows beyond the thesis's design (issue 16): the reference inputs, the
-//! integral action, the gain schedule and its grid, and the feedback delay.
+//! integral action, the gain schedule and its grid, the feedback delay, and the planned
+//! movement (issue 17).
 
 use super::build::{INPUT, OUTPUT, Rows, UNBOUNDED};
 use crate::control::schedule::{DEFAULT_GRID, MAX_POINTS};
+use crate::fmi::choice::{Choice, MovementGains};
 use crate::fmi::rows::{Control, ScheduleEntry, Source, Stored};
 use crate::fmi::units as q;
 use std::f64::consts::PI;
@@ -146,6 +148,30 @@ pub fn control_rows(rows: &mut Rows, names: &[&str], state: impl Fn(usize) -> St
          linear model of operating_angle and the excitations sent since (a model-based \
          predictor)",
         false,
+    );
+    rows.text(
+        c(Control::MovementFile),
+        "movement.file",
+        "Path of a planned movement to play (the CSV of `cargo xtask optimize`: time, the \
+         excitations, the plant's states): read at the end of initialization, checked against \
+         this muscle set, and tracked about its states with its excitations fed forward; \
+         empty: no movement",
+        "",
+    );
+    rows.parameter(
+        c(Control::MovementStart),
+        "movement.start_time",
+        "Simulation time at which the plan's first row plays; before it the plan's first row \
+         is held, after its last row the last row, with its final gain",
+        &q::TIME,
+        0.0,
+        (-1e9, 1e9),
+    );
+    rows.choice::<MovementGains>(
+        c(Control::MovementGains),
+        "movement.gains",
+        "The feedback gains along the plan",
+        &MovementGains::ENUMERATION,
     );
     rows.float(
         Source::Integral,

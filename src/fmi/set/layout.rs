@@ -35,7 +35,7 @@ mod general {
     pub const MUSCLE_PARAMETER: u32 = 10000;
 }
 
-/// The controller's settings of issue 16, in both layouts.
+/// The controller's settings of issues 16 and 17, in both layouts.
 fn control_vr(c: Control) -> u32 {
     match c {
         Control::ReferenceAngle => 540,
@@ -51,6 +51,9 @@ fn control_vr(c: Control) -> u32 {
         Control::FeedbackDelay => 550,
         Control::Predictor => 551,
         Control::ModelFollowing => 553,
+        Control::MovementFile => 554,
+        Control::MovementStart => 555,
+        Control::MovementGains => 556,
     }
 }
 

@@ -139,11 +139,12 @@ fn lqr_table(set: &MuscleSet, layout: Layout, e: &Enumerations) -> Table {
             ),
         ),
     };
-    let enumerations: [&'static Enumeration; 4] = [
+    let enumerations: [&'static Enumeration; 5] = [
         &PassiveForceUnits::ENUMERATION,
         &HandInertia::ENUMERATION,
         &GeometryKind::ENUMERATION,
         e.strategy,
+        &super::choice::MovementGains::ENUMERATION,
     ];
     let description = Description {
         model_name: leak(model_name),
