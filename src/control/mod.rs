@@ -11,3 +11,4 @@ pub mod lqr;
 pub mod predictor;
 pub mod riccati;
 pub mod schedule;
+pub mod tvlqr;

@@ -515,7 +515,7 @@ macro_rules! export_fmi2 {
         pub mod fmi2_functions {
             use $crate::fmi::export2 as x;
             use $crate::fmi::export2::fmi_sys_types::*;
-            use $crate::fmi::instance::{Instance, allowed};
+            use $crate::fmi::instance::Instance;
 
             type Model = $model;
 

@@ -38,6 +38,9 @@ fn every_table_entry_maps_onto_the_model() {
             Kind::Boolean { start } => {
                 assert_eq!(model.boolean(v.value_reference), start, "{}", v.name);
             }
+            Kind::String { start } => {
+                assert_eq!(model.string(v.value_reference), start, "{}", v.name);
+            }
         }
     }
 }

@@ -1,0 +1,249 @@
+//! The time-varying LQR along a planned movement (issue 17): the gains K(t) that minimise
+//! ∫ zᵀQz + vᵀRv about the plan, z = x − x_d(t), v = u − u_d(t), for the linearisation along
+//! it.
+//!
+//! The plan's intervals are cut into equal steps of at most [`STEP`]; over each step the
+//! linear model is the Jacobians at the plan's interpolated state and excitation at the step's
+//! middle (slack tendons, Ft ≤ 0, in the slack mode), held with a zero-order hold
+//! ([`super::delay::discretize`]: z⁺ = Φ z + Γ v), and the discrete Riccati recursion with the
+//! cost of one step, Q h and R h,
+//!
+//! ```text
+//! K = (R h + ΓᵀPΓ)⁻¹ ΓᵀPΦ,   P ← Q h + KᵀRhK + (Φ − ΓK)ᵀ P (Φ − ΓK)   (Joseph form)
+//! ```
+//!
+//! runs backward from the infinite-horizon design's P at the plan's end state (the continuous
+//! CARE there: the end is held at rest). As h → 0 the discrete design tends to the continuous
+//! one; at [`STEP`] the stationary gains differ from it by the tests' measured first-order
+//! amount.
+
+use super::delay::discretize;
+use super::linearize::{Linearization, jacobians, state_vector};
+use super::lqr::{DesignError, Gain, InputWeights, Strategy, input_weight};
+use super::riccati::solve_care;
+use crate::formulation::{PhysicalState, slack_bit};
+use crate::integrator::Mode;
+use crate::movement::Movement;
+use crate::params::Params;
+use crate::sensors::output_matrix;
+use nalgebra::DMatrix;
+use thiserror::Error;
+
+/// The longest step of the discretisation, s: a quarter of the masters' 1 ms communication
+/// step, so that the gains do not depend on how the plan's rows are spaced.
+pub const STEP: f64 = 2.5e-4;
+
+/// The gains at the plan's rows (the last the infinite-horizon design's at its end).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gains<const N: usize, const M: usize> {
+    pub time: Vec<f64>,
+    pub gain: Vec<Gain<N, M>>,
+}
+
+/// Why no time-varying design exists along a plan.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum TvlqrError {
+    #[error("the plan's end state (t = {time} s) admits no infinite-horizon design: {source}")]
+    End { time: f64, source: DesignError },
+    #[error("the plan's linearisation at t = {time} s is not finite")]
+    NotFinite { time: f64 },
+    #[error("the Riccati recursion broke down at t = {time} s (R h + ΓᵀPΓ is not positive definite)")]
+    Breakdown { time: f64 },
+}
+
+impl<const N: usize, const M: usize> Gains<N, M> {
+    /// K at `t`, interpolated linearly between rows and held outside them.
+    pub fn at(&self, t: f64) -> Gain<N, M> {
+        let n = self.time.len();
+        let k = self.time.partition_point(|&s| s <= t).clamp(1, n - 1);
+        let (t0, t1) = (self.time[k - 1], self.time[k]);
+        let w = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+        self.gain[k - 1] + (self.gain[k] - self.gain[k - 1]) * w
+    }
+}
+
+/// The slack mode of a plan's state: the tendons that carry no force.
+fn mode<const M: usize>(s: &PhysicalState<M>) -> Mode {
+    (0..M)
+        .filter(|&i| s.tendon_force[i] <= 0.0)
+        .fold(0, |m, i| m | slack_bit(i))
+}
+
+fn dynamic<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> DMatrix<f64> {
+    DMatrix::from_column_slice(R, C, m.as_slice())
+}
+
+/// The linear model of `p` at the plan's excitation `u` and state `s` (time `t`, for errors).
+fn linear_model<const N: usize, const M: usize>(
+    p: &Params<M>,
+    (u, s): ([f64; M], PhysicalState<M>),
+    t: f64,
+) -> Result<Linearization<N, M>, TvlqrError> {
+    let x = state_vector::<N, M>(&s);
+    let (a, b) = jacobians(p, &x, u, mode(&s));
+    if !(a.iter().chain(b.iter()).all(|v| v.is_finite())) {
+        return Err(TvlqrError::NotFinite { time: t });
+    }
+    Ok(Linearization {
+        a,
+        b,
+        c: output_matrix(p),
+        x,
+        u,
+    })
+}
+
+/// The time-varying LQR of the plant `p` along `plan` under the weights of `strategy` and
+/// `weights`, discretised at steps of at most `step`.
+pub fn design<const N: usize, const M: usize>(
+    p: &Params<M>,
+    plan: &Movement<M>,
+    strategy: Strategy,
+    weights: InputWeights<M>,
+    step: f64,
+) -> Result<Gains<N, M>, TvlqrError> {
+    let rows = plan.time.len();
+    let end = plan.time[rows - 1];
+    let last = (plan.excitation[rows - 1], plan.state[rows - 1]);
+    let lin = linear_model::<N, M>(p, last, end)?;
+    let q = dynamic(&strategy.state_weight(p, &lin));
+    let at_end = |source| TvlqrError::End { time: end, source };
+    let r = input_weight(weights).map_err(at_end)?;
+    let care = solve_care(&dynamic(&lin.a), &dynamic(&lin.b), &q, &r)
+        .map_err(|e| at_end(DesignError::from(e)))?;
+    let mut gain = vec![Gain::<N, M>::from_column_slice(care.gain.as_slice()); rows];
+    let mut pm = care.p;
+    for k in (0..rows - 1).rev() {
+        let (t0, t1) = (plan.time[k], plan.time[k + 1]);
+        // Rounding must not cut an interval of a whole number of steps into one more.
+        let steps = ((t1 - t0) / step - 1e-9).ceil().max(1.0) as usize;
+        let h = (t1 - t0) / steps as f64;
+        let (qh, rh) = (&q * h, &r * h);
+        for s in (0..steps).rev() {
+            let t = t0 + (s as f64 + 0.5) * h;
+            let lin = linear_model::<N, M>(p, plan.at(t), t)?;
+            let (phi, gamma) = discretize(&dynamic(&lin.a), &dynamic(&lin.b), h);
+            let gp = gamma.tr_mul(&pm);
+            let cholesky = (&rh + &gp * &gamma)
+                .cholesky()
+                .ok_or(TvlqrError::Breakdown { time: t })?;
+            let kk = cholesky.solve(&(&gp * &phi));
+            let closed = &phi - &gamma * &kk;
+            let next = &qh + kk.tr_mul(&(&rh * &kk)) + closed.tr_mul(&(&pm * &closed));
+            pm = (&next + next.transpose()) * 0.5;
+            if s == 0 {
+                gain[k] = Gain::from_column_slice(kk.as_slice());
+            }
+        }
+        if !pm.iter().all(|v| v.is_finite()) {
+            return Err(TvlqrError::NotFinite { time: t0 });
+        }
+    }
+    Ok(Gains {
+        time: plan.time.clone(),
+        gain,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::lqr::{design as stationary, optimal_gain};
+    use crate::operating_point::operating_point;
+
+    /// A "plan" that holds the operating point at `angle` for `duration` s, rows `spacing`
+    /// apart.
+    fn hold(p: &Params<2>, angle: f64, duration: f64, spacing: f64) -> Movement<2> {
+        let op = operating_point(p, angle).unwrap();
+        let rows = (duration / spacing).round() as usize + 1;
+        Movement {
+            time: (0..rows).map(|k| k as f64 * spacing).collect(),
+            excitation: vec![op.excitation; rows],
+            state: vec![op.state; rows],
+        }
+    }
+
+    fn relative(a: &Gain<8, 2>, b: &Gain<8, 2>) -> f64 {
+        (a - b).norm() / b.norm()
+    }
+
+    /// The stationary gain of the discretised system at step h: the fixed point of the same
+    /// recursion, reached on a long horizon, checked against the continuous design's gain
+    /// with an error that falls in proportion to h (a first-order discretisation: 5.2 % at
+    /// 1 ms, 2.6 % at 0.5 ms for the thesis's full-state design, whose fast tendon and fibre
+    /// modes the zero-order hold sees first).
+    #[test]
+    fn a_held_posture_gives_the_stationary_gain_within_first_order_of_the_continuous_one() {
+        let p = Params::default();
+        let weights = InputWeights::default();
+        let continuous = stationary::<8, 2>(&p, 0.0, Strategy::FullState, weights).unwrap();
+        let gains = |h: f64| {
+            design::<8, 2>(&p, &hold(&p, 0.0, 5.0, 0.01), Strategy::FullState, weights, h)
+                .unwrap()
+        };
+        let (coarse, fine) = (gains(1e-3), gains(5e-4));
+        let e_coarse = relative(&coarse.gain[0], &continuous.gain);
+        let e_fine = relative(&fine.gain[0], &continuous.gain);
+        // Converged: 5 s before the end the slowest closed-loop mode (−3.2/s) has decayed
+        // e^(−2·3.2·5) ≈ 1e-14 of the way, and neighbouring rows agree.
+        assert!(relative(&fine.gain[0], &fine.gain[1]) < 1e-9);
+        let ratio = e_coarse / e_fine;
+        assert!((1.8..2.2).contains(&ratio), "{e_coarse:e} / {e_fine:e}");
+        // The last row is the infinite-horizon design itself.
+        assert!(relative(&fine.gain[500], &continuous.gain) < 1e-9);
+    }
+
+    /// At [`STEP`] the stationary gain is that of the continuous design to within the
+    /// first-order error measured above, extrapolated: e(h) ≈ e(1 ms) · h / 1 ms.
+    #[test]
+    fn at_the_design_step_the_gains_match_the_continuous_design() {
+        let p = Params::default();
+        for strategy in Strategy::ALL {
+            let weights = InputWeights::default();
+            let continuous = stationary::<8, 2>(&p, -0.5, strategy, weights).unwrap();
+            let plan = hold(&p, -0.5, 1.0, 0.005);
+            let coarse = design::<8, 2>(&p, &plan, strategy, weights, 1e-3).unwrap();
+            let at_step = design::<8, 2>(&p, &plan, strategy, weights, STEP).unwrap();
+            let bound = 1.2 * relative(&coarse.gain[0], &continuous.gain) * STEP / 1e-3;
+            let e = relative(&at_step.gain[0], &continuous.gain);
+            assert!(e < bound, "{strategy:?}: {e:e} against {bound:e}");
+        }
+    }
+
+    /// Near the end the gains leave the stationary value for the terminal one smoothly,
+    /// and between rows they are interpolated.
+    #[test]
+    fn gains_interpolate_between_rows_and_hold_outside() {
+        let p = Params::default();
+        let plan = hold(&p, 0.0, 0.05, 0.01);
+        let g = design::<8, 2>(&p, &plan, Strategy::JointPosition, InputWeights::default(), STEP)
+            .unwrap();
+        assert_eq!(g.gain.len(), plan.time.len());
+        let mid = g.at(0.015);
+        assert!(relative(&mid, &((g.gain[1] + g.gain[2]) * 0.5)) < 1e-12);
+        assert_eq!(g.at(-1.0), g.gain[0]);
+        assert_eq!(g.at(1.0), g.gain[5]);
+    }
+
+    /// The recursion starts from the end's continuous design, whatever the plan before:
+    /// the gain of the last row is the CARE's at the end state, computed independently by
+    /// [`optimal_gain`] on the plant's own linearisation there.
+    #[test]
+    fn the_last_gain_is_the_end_postures_infinite_horizon_design() {
+        let p = Params::default();
+        let start = operating_point(&p, 0.0).unwrap();
+        let end = operating_point(&p, -0.7).unwrap();
+        let plan = Movement {
+            time: vec![0.0, 0.1, 0.3],
+            excitation: vec![start.excitation, end.excitation, end.excitation],
+            state: vec![start.state, end.state, end.state],
+        };
+        let weights = InputWeights::default();
+        let g = design::<8, 2>(&p, &plan, Strategy::MuscleLength, weights, STEP).unwrap();
+        let lin = crate::control::linearize::linearize::<8, 2>(&p, &end);
+        let q = Strategy::MuscleLength.state_weight(&p, &lin);
+        let (expected, _) = optimal_gain(&lin.a, &lin.b, &q, weights).unwrap();
+        assert!(relative(&g.gain[2], &expected) < 1e-12);
+        assert!(g.gain.iter().all(|k| k.iter().all(|v| v.is_finite())));
+    }
+}
