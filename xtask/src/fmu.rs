@@ -496,6 +496,7 @@ fn documentation(fmu: &Fmu, standard: Standard) -> String {
             Kind::Int64 { start, min, max } => {
                 (String::new(), start.to_string(), format!("[{min}, {max}]"))
             }
+            Kind::String { start } => (String::new(), format!("{start:?}"), "text".into()),
         };
         let _ = writeln!(
             html,

@@ -6,6 +6,7 @@
 mod design;
 mod history;
 pub mod model;
+mod playback;
 #[cfg(test)]
 mod tests;
 

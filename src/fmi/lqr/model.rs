@@ -6,6 +6,7 @@ use super::design::{
     Laws, designs, flag, integral_weight, law_of, limits, predictor, setting, strategy,
 };
 use super::history::{History, Sample};
+use super::playback::{Playback, from_plan, plan_text, playback, read_plan};
 use crate::codec::{Reader, Writer};
 use crate::control::internal_model::InternalModel;
 use crate::control::law::{Excitation, Law, Reference};
@@ -21,6 +22,7 @@ use crate::fmi::{Category, Log, Model, StepFailure};
 use crate::params::Params;
 use nalgebra::SVector;
 use std::marker::PhantomData;
+use std::sync::Arc;
 
 /// The controller model of the set `S` with `M` muscles and N = 2 + 3M states.
 #[derive(Debug, Clone)]
@@ -48,6 +50,9 @@ pub struct LqrModel<S: SetSpec, const M: usize, const N: usize> {
     internal: Option<InternalModel<N>>,
     /// Whether the reference is outside the schedule (warned once per excursion).
     outside: bool,
+    /// The planned movement of `movement.file` and its gains (fixed after initialisation:
+    /// shared by the saved states).
+    playback: Option<Arc<Playback<N, M>>>,
     set: PhantomData<S>,
 }
 
@@ -72,6 +77,7 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             time: 0.0,
             history: History::default(),
             outside: false,
+            playback: None,
             set: PhantomData,
         }
     }
@@ -162,7 +168,13 @@ impl<S: SetSpec, const M: usize, const N: usize> LqrModel<S, M, N> {
             None => x[0],
         };
         let reference = self.reference();
-        let law = self.law(reference);
+        let law = match &self.playback {
+            Some(playback) => playback.law(
+                self.time,
+                setting(&self.designed_for, Control::FeedbackDelay),
+            ),
+            None => self.law(reference),
+        };
         let limits = limits(&self.designed_for);
         let mut command = match self.model_law(reference) {
             // Before the first step the model is where the arm is.
@@ -365,6 +377,7 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
     fn initialize(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
         ((self.design, self.schedule), self.model_laws, self.params) =
             designs::<S, M, N>(&self.store)?;
+        self.playback = playback::<S, M, N>(&self.store, &self.params)?.map(Arc::new);
         self.designed_for = self.store.clone();
         self.internal = None;
         self.predictor = predictor(&self.store, &self.design);
@@ -390,6 +403,16 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
                 self.design.closed_loop_abscissa
             ),
         );
+        if let Some(playback) = &self.playback {
+            log.log(
+                Category::Events,
+                &format!(
+                    "movement.file = {:?}: {}",
+                    self.store.text(Stored::Control(Control::MovementFile)),
+                    playback.summary()
+                ),
+            );
+        }
         self.watch_reference(log);
         Ok(())
     }
@@ -442,6 +465,11 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
             None => w.u8(0),
             Some(model) => w.u8(1).f64s(&model.x).u32(model.mode),
         };
+        // The plan itself, not its file, which may have changed since.
+        match &self.playback {
+            None => w.u8(0),
+            Some(playback) => w.u8(1).bytes(&plan_text::<S, M>(&playback.plan)),
+        };
     }
 
     fn decode(bytes: &[u8], _initialized: bool) -> Result<Self, String> {
@@ -462,6 +490,14 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
                 mode: r.u32().map_err(field)?,
             }),
         };
+        let plan = match r.u8().map_err(field)? {
+            0 => None,
+            _ => {
+                let text = std::str::from_utf8(r.bytes().map_err(field)?)
+                    .map_err(|_| malformed("the plan is not UTF-8".into()))?;
+                Some(read_plan::<S, M>(text).map_err(malformed)?)
+            }
+        };
         r.finish().map_err(field)?;
         if !(integral.is_finite() && time.is_finite()) {
             return Err(malformed(format!(
@@ -480,6 +516,10 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         // The design is a function of its parameters: recompute it.
         let ((design, schedule), model_laws, params) = designs::<S, M, N>(&designed_for)
             .map_err(|e| format!("the saved design parameters admit no design: {e}"))?;
+        let playback = plan
+            .map(|plan| from_plan(&designed_for, &params, plan).map(Arc::new))
+            .transpose()
+            .map_err(|e| format!("the saved plan admits no playback: {e}"))?;
         Ok(Self {
             model_laws,
             predictor: predictor(&designed_for, &design),
@@ -493,6 +533,7 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
             time,
             history,
             outside,
+            playback,
             set: PhantomData,
         })
     }
