@@ -40,8 +40,8 @@ class Variables:
 
     def value(self, name: str, value):
         """``value`` as the FMI value of the variable ``name``: an Enumeration's item (named) as
-        its value, a Boolean as a Python bool, an Int64 as an int, a float as is; a value of
-        another Python type is a TypeError naming the variable."""
+        its value, a Boolean as a Python bool, an Int64 as an int, a String as a str, a float
+        as is; a value of another Python type is a TypeError naming the variable."""
         variable = self.variable(name)
         if variable.type == "Enumeration":
             return self.item(name, value)
@@ -49,6 +49,8 @@ class Variables:
             raise TypeError(f"{name} = {value!r}: a Boolean takes true or false")
         if variable.type == "Int64" and (isinstance(value, bool) or not isinstance(value, int)):
             raise TypeError(f"{name} = {value!r}: an Int64 takes a whole number")
+        if variable.type == "String" and not isinstance(value, str):
+            raise TypeError(f"{name} = {value!r}: a String takes text")
         return value
 
     def numeric(self, values: dict) -> dict:

@@ -62,8 +62,9 @@ RUPTURE_STRAIN = 0.10
 FORCE_LENGTH_RANGE = (0.5, 1.5)
 #: A number in a warning, elided to group the warnings by kind.
 NUMBER = re.compile(r"-?\d+(\.\d+)?")
-#: fmi3Status / fmi2Status of a warning.
+#: fmi3Status / fmi2Status of a warning and of an error.
 WARNING = 1
+ERROR = 3
 
 
 @dataclass(frozen=True)
@@ -117,7 +118,8 @@ HAND_LOAD = 2.0
 
 class Slave:
     """A co-simulation instance of an FMI 3 or FMI 2 FMU, its variables set and read by name;
-    the messages it logs with status Warning are kept in ``warnings``."""
+    the messages it logs with status Warning are kept in ``warnings``, those with Error in
+    ``errors``."""
 
     def __init__(self, path: str, name: str):
         description = read_model_description(path)
@@ -131,6 +133,7 @@ class Slave:
             instanceName=name,
         )
         self.warnings: list[str] = []
+        self.errors: list[str] = []
         if self.fmi2:
             self._callbacks = fmi2CallbackFunctions()
             self._callbacks.logger = fmi2CallbackLoggerTYPE(
@@ -145,15 +148,20 @@ class Slave:
     def _log(self, status: int, message: bytes) -> None:
         if status == WARNING:
             self.warnings.append(message.decode())
+        elif status == ERROR:
+            self.errors.append(message.decode())
 
     def set(self, values: dict) -> None:
-        """Sets ``values`` by name: floats, Booleans (bools), Enumerations (by item), Int64s."""
+        """Sets ``values`` by name: floats, Booleans (bools), Enumerations (by item), Int64s,
+        Strings."""
         for name, value in values.items():
             variable = self.variables.variable(name)
             value = self.variables.value(name, value)
             vr = [variable.valueReference]
             if variable.type == "Boolean":
                 self.fmu.setBoolean(vr, [value])
+            elif variable.type == "String":
+                self.fmu.setString(vr, [value])
             elif variable.type in ("Enumeration", "Int64", "Integer"):
                 (self.fmu.setInteger if self.fmi2 else self.fmu.setInt64)(vr, [value])
             else:
