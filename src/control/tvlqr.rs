@@ -16,6 +16,10 @@
 //! CARE there: the end is held at rest). As h → 0 the discrete design tends to the continuous
 //! one; at [`STEP`] the stationary gains differ from it by the tests' measured first-order
 //! amount.
+//!
+//! With integral action the state is augmented by ξ = ∫(θ − θ_d) dt, ξ̇ = e₁ᵀz, weighted
+//! w·Q(1,1) as in [`super::lqi`], and the recursion starts from the LQI's P at the end: the
+//! gains are [K(t), Kξ(t)].
 
 use super::delay::discretize;
 use super::linearize::{Linearization, jacobians, state_vector};
@@ -38,6 +42,8 @@ pub const STEP: f64 = 2.5e-4;
 pub struct Gains<const N: usize, const M: usize> {
     pub time: Vec<f64>,
     pub gain: Vec<Gain<N, M>>,
+    /// Kξ at each row (zero without integral action).
+    pub integral: Vec<[f64; M]>,
 }
 
 /// Why no time-varying design exists along a plan.
@@ -47,18 +53,24 @@ pub enum TvlqrError {
     End { time: f64, source: DesignError },
     #[error("the plan's linearisation at t = {time} s is not finite")]
     NotFinite { time: f64 },
-    #[error("the Riccati recursion broke down at t = {time} s (R h + ΓᵀPΓ is not positive definite)")]
+    #[error(
+        "the Riccati recursion broke down at t = {time} s (R h + ΓᵀPΓ is not positive definite)"
+    )]
     Breakdown { time: f64 },
 }
 
 impl<const N: usize, const M: usize> Gains<N, M> {
-    /// K at `t`, interpolated linearly between rows and held outside them.
-    pub fn at(&self, t: f64) -> Gain<N, M> {
+    /// K and Kξ at `t`, interpolated linearly between rows and held outside them.
+    pub fn at(&self, t: f64) -> (Gain<N, M>, [f64; M]) {
         let n = self.time.len();
         let k = self.time.partition_point(|&s| s <= t).clamp(1, n - 1);
         let (t0, t1) = (self.time[k - 1], self.time[k]);
         let w = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
-        self.gain[k - 1] + (self.gain[k] - self.gain[k - 1]) * w
+        let (a, b) = (&self.integral[k - 1], &self.integral[k]);
+        (
+            self.gain[k - 1] + (self.gain[k] - self.gain[k - 1]) * w,
+            std::array::from_fn(|i| a[i] + (b[i] - a[i]) * w),
+        )
     }
 }
 
@@ -69,8 +81,27 @@ fn mode<const M: usize>(s: &PhysicalState<M>) -> Mode {
         .fold(0, |m, i| m | slack_bit(i))
 }
 
-fn dynamic<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> DMatrix<f64> {
-    DMatrix::from_column_slice(R, C, m.as_slice())
+/// `m`, with integral action bordered by `extra` zero rows and columns.
+fn dynamic<const R: usize, const C: usize>(
+    m: &nalgebra::SMatrix<f64, R, C>,
+    (rows, columns): (usize, usize),
+) -> DMatrix<f64> {
+    let mut d = DMatrix::zeros(R + rows, C + columns);
+    d.view_mut((0, 0), (R, C)).copy_from(m);
+    d
+}
+
+/// A, B of `lin`, augmented by ξ̇ = θ − θ_d when `integral`.
+fn augmented<const N: usize, const M: usize>(
+    lin: &Linearization<N, M>,
+    integral: bool,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let extra = usize::from(integral);
+    let mut a = dynamic(&lin.a, (extra, extra));
+    if integral {
+        a[(N, 0)] = 1.0;
+    }
+    (a, dynamic(&lin.b, (extra, 0)))
 }
 
 /// The linear model of `p` at the plan's excitation `u` and state `s` (time `t`, for errors).
@@ -94,24 +125,41 @@ fn linear_model<const N: usize, const M: usize>(
 }
 
 /// The time-varying LQR of the plant `p` along `plan` under the weights of `strategy` and
-/// `weights`, discretised at steps of at most `step`.
+/// `weights`, with integral action of relative weight `integral_weight` if given,
+/// discretised at steps of at most `step`.
 pub fn design<const N: usize, const M: usize>(
     p: &Params<M>,
     plan: &Movement<M>,
-    strategy: Strategy,
-    weights: InputWeights<M>,
+    (strategy, weights, integral_weight): (Strategy, InputWeights<M>, Option<f64>),
     step: f64,
 ) -> Result<Gains<N, M>, TvlqrError> {
     let rows = plan.time.len();
     let end = plan.time[rows - 1];
     let last = (plan.excitation[rows - 1], plan.state[rows - 1]);
     let lin = linear_model::<N, M>(p, last, end)?;
-    let q = dynamic(&strategy.state_weight(p, &lin));
+    let integral = integral_weight.is_some();
+    let extra = usize::from(integral);
+    let state_weight = strategy.state_weight(p, &lin);
+    let mut q = dynamic(&state_weight, (extra, extra));
     let at_end = |source| TvlqrError::End { time: end, source };
+    if let Some(w) = integral_weight {
+        q[(N, N)] = w * state_weight[(0, 0)];
+        if !(q[(N, N)].is_finite() && q[(N, N)] > 0.0) {
+            return Err(at_end(DesignError::IntegralWeight(w)));
+        }
+    }
     let r = input_weight(weights).map_err(at_end)?;
-    let care = solve_care(&dynamic(&lin.a), &dynamic(&lin.b), &q, &r)
-        .map_err(|e| at_end(DesignError::from(e)))?;
-    let mut gain = vec![Gain::<N, M>::from_column_slice(care.gain.as_slice()); rows];
+    let (a, b) = augmented(&lin, integral);
+    let care = solve_care(&a, &b, &q, &r).map_err(|e| at_end(DesignError::from(e)))?;
+    let split = |k: &DMatrix<f64>| -> (Gain<N, M>, [f64; M]) {
+        (
+            Gain::from_fn(|i, j| k[(i, j)]),
+            std::array::from_fn(|i| if integral { k[(i, N)] } else { 0.0 }),
+        )
+    };
+    let (end_gain, end_integral) = split(&care.gain);
+    let mut gain = vec![end_gain; rows];
+    let mut integral_gain = vec![end_integral; rows];
     let mut pm = care.p;
     for k in (0..rows - 1).rev() {
         let (t0, t1) = (plan.time[k], plan.time[k + 1]);
@@ -122,7 +170,8 @@ pub fn design<const N: usize, const M: usize>(
         for s in (0..steps).rev() {
             let t = t0 + (s as f64 + 0.5) * h;
             let lin = linear_model::<N, M>(p, plan.at(t), t)?;
-            let (phi, gamma) = discretize(&dynamic(&lin.a), &dynamic(&lin.b), h);
+            let (a, b) = augmented(&lin, integral);
+            let (phi, gamma) = discretize(&a, &b, h);
             let gp = gamma.tr_mul(&pm);
             let cholesky = (&rh + &gp * &gamma)
                 .cholesky()
@@ -132,7 +181,7 @@ pub fn design<const N: usize, const M: usize>(
             let next = &qh + kk.tr_mul(&(&rh * &kk)) + closed.tr_mul(&(&pm * &closed));
             pm = (&next + next.transpose()) * 0.5;
             if s == 0 {
-                gain[k] = Gain::from_column_slice(kk.as_slice());
+                (gain[k], integral_gain[k]) = split(&kk);
             }
         }
         if !pm.iter().all(|v| v.is_finite()) {
@@ -142,13 +191,15 @@ pub fn design<const N: usize, const M: usize>(
     Ok(Gains {
         time: plan.time.clone(),
         gain,
+        integral: integral_gain,
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::lqr::{design as stationary, optimal_gain};
+    use crate::control::lqi::integral_gains;
+    use crate::control::lqr::{design as stationary, design_with, optimal_gain};
     use crate::operating_point::operating_point;
 
     /// A "plan" that holds the operating point at `angle` for `duration` s, rows `spacing`
@@ -178,8 +229,13 @@ mod tests {
         let weights = InputWeights::default();
         let continuous = stationary::<8, 2>(&p, 0.0, Strategy::FullState, weights).unwrap();
         let gains = |h: f64| {
-            design::<8, 2>(&p, &hold(&p, 0.0, 5.0, 0.01), Strategy::FullState, weights, h)
-                .unwrap()
+            design::<8, 2>(
+                &p,
+                &hold(&p, 0.0, 5.0, 0.01),
+                (Strategy::FullState, weights, None),
+                h,
+            )
+            .unwrap()
         };
         let (coarse, fine) = (gains(1e-3), gains(5e-4));
         let e_coarse = relative(&coarse.gain[0], &continuous.gain);
@@ -202,8 +258,8 @@ mod tests {
             let weights = InputWeights::default();
             let continuous = stationary::<8, 2>(&p, -0.5, strategy, weights).unwrap();
             let plan = hold(&p, -0.5, 1.0, 0.005);
-            let coarse = design::<8, 2>(&p, &plan, strategy, weights, 1e-3).unwrap();
-            let at_step = design::<8, 2>(&p, &plan, strategy, weights, STEP).unwrap();
+            let coarse = design::<8, 2>(&p, &plan, (strategy, weights, None), 1e-3).unwrap();
+            let at_step = design::<8, 2>(&p, &plan, (strategy, weights, None), STEP).unwrap();
             let bound = 1.2 * relative(&coarse.gain[0], &continuous.gain) * STEP / 1e-3;
             let e = relative(&at_step.gain[0], &continuous.gain);
             assert!(e < bound, "{strategy:?}: {e:e} against {bound:e}");
@@ -216,13 +272,21 @@ mod tests {
     fn gains_interpolate_between_rows_and_hold_outside() {
         let p = Params::default();
         let plan = hold(&p, 0.0, 0.05, 0.01);
-        let g = design::<8, 2>(&p, &plan, Strategy::JointPosition, InputWeights::default(), STEP)
-            .unwrap();
+        let weights = InputWeights::default();
+        let g = design::<8, 2>(
+            &p,
+            &plan,
+            (Strategy::JointPosition, weights, Some(10.0)),
+            STEP,
+        )
+        .unwrap();
         assert_eq!(g.gain.len(), plan.time.len());
-        let mid = g.at(0.015);
+        let (mid, mid_integral) = g.at(0.015);
         assert!(relative(&mid, &((g.gain[1] + g.gain[2]) * 0.5)) < 1e-12);
-        assert_eq!(g.at(-1.0), g.gain[0]);
-        assert_eq!(g.at(1.0), g.gain[5]);
+        let (a, b) = (g.integral[1][0], g.integral[2][0]);
+        assert!((mid_integral[0] - (a + b) / 2.0).abs() <= 1e-12 * a.abs());
+        assert_eq!(g.at(-1.0), (g.gain[0], g.integral[0]));
+        assert_eq!(g.at(1.0), (g.gain[5], g.integral[5]));
     }
 
     /// The recursion starts from the end's continuous design, whatever the plan before:
@@ -239,11 +303,50 @@ mod tests {
             state: vec![start.state, end.state, end.state],
         };
         let weights = InputWeights::default();
-        let g = design::<8, 2>(&p, &plan, Strategy::MuscleLength, weights, STEP).unwrap();
+        let g = design::<8, 2>(&p, &plan, (Strategy::MuscleLength, weights, None), STEP).unwrap();
         let lin = crate::control::linearize::linearize::<8, 2>(&p, &end);
         let q = Strategy::MuscleLength.state_weight(&p, &lin);
         let (expected, _) = optimal_gain(&lin.a, &lin.b, &q, weights).unwrap();
         assert!(relative(&g.gain[2], &expected) < 1e-12);
+        assert_eq!(g.integral[2], [0.0; 2]);
         assert!(g.gain.iter().all(|k| k.iter().all(|v| v.is_finite())));
+        // With integral action the end is the LQI design of super::lqi.
+        let g = design::<8, 2>(
+            &p,
+            &plan,
+            (Strategy::MuscleLength, weights, Some(30.0)),
+            STEP,
+        )
+        .unwrap();
+        let (k, k_xi, _) = integral_gains(&lin.a, &lin.b, &q, weights, 30.0).unwrap();
+        assert!(relative(&g.gain[2], &k) < 1e-12);
+        for i in 0..2 {
+            assert!((g.integral[2][i] - k_xi[i]).abs() <= 1e-12 * k_xi[i].abs());
+        }
+    }
+
+    /// With integral action a held posture's gains converge, as without, to within the
+    /// discretisation's first-order error of the continuous LQI design's [K, Kξ].
+    #[test]
+    fn with_integral_action_a_held_posture_gives_the_lqi_gains() {
+        let p = Params::default();
+        let weights = InputWeights::default();
+        let plan = hold(&p, 0.0, 5.0, 0.01);
+        let continuous =
+            design_with::<8, 2>(&p, 0.0, Strategy::FullState, weights, Some(1000.0)).unwrap();
+        let error = |h: f64| {
+            let g =
+                design::<8, 2>(&p, &plan, (Strategy::FullState, weights, Some(1000.0)), h).unwrap();
+            let k_xi = nalgebra::Vector2::from(g.integral[0]);
+            let expected = nalgebra::Vector2::from(continuous.integral_gain);
+            (
+                relative(&g.gain[0], &continuous.gain),
+                (k_xi - expected).norm() / expected.norm(),
+            )
+        };
+        let (coarse, fine) = (error(1e-3), error(5e-4));
+        for (c, f) in [(coarse.0, fine.0), (coarse.1, fine.1)] {
+            assert!((1.8..2.2).contains(&(c / f)), "{c:e} / {f:e}");
+        }
     }
 }

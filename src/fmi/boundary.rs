@@ -79,9 +79,7 @@ pub fn set_strings<M: Model, S: Sink>(
         match text.to_str() {
             Ok(text) => texts.push(text),
             Err(_) => {
-                return i.error(format!(
-                    "{function}: values[{k}] = {text:?} is not UTF-8"
-                ));
+                return i.error(format!("{function}: values[{k}] = {text:?} is not UTF-8"));
             }
         }
     }

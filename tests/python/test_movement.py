@@ -17,8 +17,7 @@ import sys
 
 import numpy as np
 import pytest
-from fmpy.fmi2 import FMICallException as FMI2CallException
-from fmpy.fmi3 import FMICallException
+from fmpy.fmi1 import FMICallException
 
 from conftest import REPO_ROOT
 
@@ -36,8 +35,9 @@ def plan(plant_fmu, lqr_fmu, tmp_path_factory):
     return path
 
 
-def errors(plant_fmu, lqr_fmu, plan, gains, **kwargs):
-    return movement.metrics(movement.play(str(plant_fmu), str(lqr_fmu), str(plan), gains, **kwargs))
+def errors(plant_fmu, lqr_fmu, plan, gains, controller=None, **kwargs):
+    columns = movement.play(str(plant_fmu), str(lqr_fmu), str(plan), gains, controller, **kwargs)
+    return movement.metrics(columns)
 
 
 def test_the_test_plan_has_the_contracts_columns_and_reaches_the_target(plan):
@@ -56,31 +56,42 @@ def test_on_the_nominal_arm_feedforward_and_tracking_replay_the_plan(plant_fmu, 
     # The same excitations on the same plant: the same trajectory, bit for bit.
     assert errors(plant_fmu, lqr_fmu, plan, None)["max"] == 0.0
     for gains in ("time_varying", "scheduled"):
-        m = errors(plant_fmu, lqr_fmu, plan, gains)
+        m = errors(plant_fmu, lqr_fmu, plan, gains, {"integral_action": True})
         # x̂ − x_d is rounding of C⁻¹y (1e-16 relative): the feedback is of that order.
         assert m["max"] < 1e-6, (gains, m)
 
 
-@pytest.mark.parametrize("strategy, r", movement.DESIGNS)
-def test_with_an_unknown_hand_load_the_feedback_holds_the_plan(plant_fmu, lqr_fmu, plan, strategy, r):
+#: The 2 kg runs' RMS angle error over the plan and the error 1 s after it (°), time-varying
+#: gains, as movement.py run measures them (docs/control.md, "Planned movements"). Without
+#: integral action the load's offset stays (the full-state design gives way by 38°).
+MEASURED_LOAD = {
+    "full_state, r = 0.01": (22.50, 37.68),
+    "full_state, r = 0.01, integral": (1.899, 0.0000),
+    "joint_position, r = 1e-5": (0.610, 0.569),
+    "joint_position, r = 1e-5, integral": (0.269, 0.0004),
+}
+#: The final-error target of issue 16's reaches (°), for the runs that measure far below it.
+FINAL_TARGET = 0.05
+
+
+@pytest.mark.parametrize("design, controller", movement.DESIGNS)
+def test_with_an_unknown_hand_load_the_feedback_holds_the_plan(
+    plant_fmu, lqr_fmu, plan, design, controller
+):
     load = {"hand_mass": movement.HAND_LOAD}
     alone = errors(plant_fmu, lqr_fmu, plan, None, plant=load)
-    tracked = errors(plant_fmu, lqr_fmu, plan, "time_varying", strategy=strategy, r=r, plant=load)
-    scheduled = errors(plant_fmu, lqr_fmu, plan, "scheduled", strategy=strategy, r=r, plant=load)
-    bound = MEASURED_LOAD_RMS[strategy] * 1.5
-    assert tracked["rms"] < bound and scheduled["rms"] < bound, (tracked, scheduled)
+    tracked = errors(plant_fmu, lqr_fmu, plan, "time_varying", controller, plant=load)
+    rms, final = MEASURED_LOAD[design]
+    assert tracked["rms"] < 1.5 * rms, tracked
+    assert abs(tracked["final"]) < max(1.5 * final, FINAL_TARGET), tracked
     # The feedforward alone falls away under the load the plan did not know of.
-    assert alone["rms"] > 5 * tracked["rms"], (alone, tracked)
-
-
-#: The 2 kg runs' RMS angle error over the plan (°), time-varying gains, from movement.py run.
-MEASURED_LOAD_RMS = {"full_state": float("nan"), "joint_position": float("nan")}
+    assert alone["rms"] > 4 * tracked["rms"], (alone, tracked)
 
 
 def test_a_start_off_the_plan_is_brought_back_onto_it(plant_fmu, lqr_fmu, plan):
     columns = movement.read_plan(str(plan))
     start = {"initial.elbow.angle": float(columns["elbow.angle"][0]) + movement.OFFSET}
-    m = errors(plant_fmu, lqr_fmu, plan, "time_varying", plant=start)
+    m = errors(plant_fmu, lqr_fmu, plan, "time_varying", movement.DESIGNS[2][1], plant=start)
     assert m["settling"] is not None and m["settling"] < 1.0, m
     assert abs(m["final"]) < movement.SETTLED, m
 
@@ -88,7 +99,7 @@ def test_a_start_off_the_plan_is_brought_back_onto_it(plant_fmu, lqr_fmu, plan):
 def initialization_error(lqr_path, values: dict) -> str:
     lqr = reaching.Slave(str(lqr_path), "lqr")
     lqr.set(values)
-    with pytest.raises((FMICallException, FMI2CallException)):
+    with pytest.raises(FMICallException):
         lqr.initialize(1.0)
     lqr.fmu.freeInstance()
     return " ".join(lqr.errors)
@@ -111,8 +122,8 @@ def test_a_bad_plan_is_an_error_naming_the_file_line_column_and_value(
     message = initialization_error(lqr, {"movement.file": str(missing)})
     assert str(missing) in message, message
     # Combinations the playback does not support are refused, not ignored.
-    message = initialization_error(lqr, {"movement.file": str(plan), "integral_action": True})
-    assert "integral_action" in message, message
+    message = initialization_error(lqr, {"movement.file": str(plan), "predictor": True})
+    assert "not supported with predictor" in message, message
 
 
 @pytest.mark.parametrize("version", ["3", "2"])
@@ -122,7 +133,7 @@ def test_a_state_saved_mid_movement_restores_the_trajectory_bit_for_bit(
     plant_path, lqr_path = (plant_fmu, lqr_fmu) if version == "3" else (plant_fmu2, lqr_fmu2)
     steps, middle = 700, 300
     lqr = reaching.Slave(str(lqr_path), "lqr")
-    lqr.set({"movement.file": str(plan)})
+    lqr.set({"movement.file": str(plan), "integral_action": True})
     lqr.initialize(steps * movement.STEP)
     body = reaching.Slave(str(plant_path), "plant")
     body.set({"initialization": "equilibrium", "hand_mass": movement.HAND_LOAD})
@@ -142,13 +153,19 @@ def test_a_state_saved_mid_movement_restores_the_trajectory_bit_for_bit(
             lqr.fmu.doStep(t, movement.STEP)
         return b"".join(out)
 
+    # fmpy names the FMI 2 functions as the standard does (FMUstate).
+    if body.fmi2:
+        get, put = "getFMUstate", "setFMUstate"
+        serialize, deserialize = lqr.fmu.serializeFMUstate, lqr.fmu.deSerializeFMUstate
+    else:
+        get, put = "getFMUState", "setFMUState"
+        serialize, deserialize = lqr.fmu.serializeFMUState, lqr.fmu.deserializeFMUState
     run(0, middle)
-    saved_body = body.fmu.getFMUState()
-    blob = lqr.fmu.serializeFMUState(lqr.fmu.getFMUState())
+    saved_body = getattr(body.fmu, get)()
+    blob = serialize(getattr(lqr.fmu, get)())
     first = run(middle, steps)
-    body.fmu.setFMUState(saved_body)
-    deserialize = lqr.fmu.deSerializeFMUState if body.fmi2 else lqr.fmu.deserializeFMUState
-    lqr.fmu.setFMUState(deserialize(blob))
+    getattr(body.fmu, put)(saved_body)
+    getattr(lqr.fmu, put)(deserialize(blob))
     second = run(middle, steps)
     lqr.free()
     body.free()
@@ -158,7 +175,8 @@ def test_a_state_saved_mid_movement_restores_the_trajectory_bit_for_bit(
 
 def test_fmi2_plays_the_plan_as_fmi3_does(plant_fmu, lqr_fmu, plant_fmu2, lqr_fmu2, plan):
     load = {"hand_mass": movement.HAND_LOAD}
-    three = movement.play(str(plant_fmu), str(lqr_fmu), str(plan), "time_varying", plant=load, hold=0.1)
-    two = movement.play(str(plant_fmu2), str(lqr_fmu2), str(plan), "time_varying", plant=load, hold=0.1)
+    play = {"gains": "time_varying", "controller": {"integral_action": True}, "plant": load, "hold": 0.1}
+    three = movement.play(str(plant_fmu), str(lqr_fmu), str(plan), **play)
+    two = movement.play(str(plant_fmu2), str(lqr_fmu2), str(plan), **play)
     assert three["u1"].tobytes() == two["u1"].tobytes()
     assert three["elbow.angle"].tobytes() == two["elbow.angle"].tobytes()

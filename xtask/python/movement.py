@@ -16,7 +16,8 @@ planning problem's). The real plans come from ``cargo xtask optimize``.
 ``run`` plays PLAN.csv: the controller FMU gets ``movement.file`` and tracks it, u =
 u_d(t) − K(t) (x̂ − x_d(t)), with the time-varying LQR along it (``movement.gains =
 time_varying``) or the schedule's gains at the plan's angle (``scheduled``), for the thesis's
-full-state design (r = 0.01) and the joint-position one (r = 1e-5); the feedforward alone
+full-state design (r = 0.01) and the joint-position one (r = 1e-5), each also with integral
+action of θ − θ_plan; the feedforward alone
 (the plant driven by the plan's excitations, no feedback) for contrast. Each on the nominal
 arm, with a 2 kg hand load the plan and the controller do not know of (plant ``hand_mass =
 2``), and starting 5° off the plan. The plan's end is held for ``HOLD`` s after it. Writes
@@ -61,7 +62,19 @@ SETTLED = 0.1
 HAND_LOAD = 2.0
 #: The start offset of the perturbed runs, rad (5°).
 OFFSET = math.radians(5.0)
-DESIGNS = (("full_state", 0.01), ("joint_position", 1e-5))
+#: The controller designs played: the thesis's (full state, r = 0.01) and the one of issue 16
+#: that follows reaches (joint position, r = 1e-5), each without and with integral action
+#: (the full state's default weight 1000; 10 for joint position, whose stiff loop rings at
+#: 1000 with a 2 kg load, docs/control.md "Reaching").
+DESIGNS = (
+    ("full_state, r = 0.01", {"strategy": "full_state", "r": 0.01}),
+    ("full_state, r = 0.01, integral", {"strategy": "full_state", "r": 0.01, "integral_action": True}),
+    ("joint_position, r = 1e-5", {"strategy": "joint_position", "r": 1e-5}),
+    (
+        "joint_position, r = 1e-5, integral",
+        {"strategy": "joint_position", "r": 1e-5, "integral_action": True, "integral_weight": 10.0},
+    ),
+)
 
 
 def make_plan(plant_path: str, lqr_path: str, out: Path) -> None:
@@ -116,14 +129,13 @@ def play(
     lqr_path: str,
     plan_path: str,
     gains: str | None,
-    strategy: str = "full_state",
-    r: float = 0.01,
+    controller: dict | None = None,
     plant: dict | None = None,
     hold: float = HOLD,
 ) -> dict:
-    """One run of the plan: the controller with ``movement.gains = gains`` in closed loop, or
-    with ``gains = None`` the plant driven by the plan's excitations at each communication
-    point. ``plant`` adds plant parameters. Returns the columns time, u1, u2, elbow.angle and
+    """One run of the plan: the controller with ``movement.gains = gains`` and the parameters
+    ``controller`` in closed loop, or with ``gains = None`` the plant driven by the plan's
+    excitations at each communication point. ``plant`` adds plant parameters. Returns the columns time, u1, u2, elbow.angle and
     the plan's angle there (``plan.angle``), and ``warnings``."""
     plan = read_plan(plan_path)
     start, end = plan["time"][0], plan["time"][-1]
@@ -135,7 +147,7 @@ def play(
     lqr = None
     if gains is not None:
         lqr = reaching.Slave(lqr_path, "lqr")
-        lqr.set({"strategy": strategy, "r": r, "movement.file": str(plan_path), "movement.gains": gains})
+        lqr.set({**(controller or {}), "movement.file": str(plan_path), "movement.gains": gains})
         lqr.initialize(duration)
         y_in, u_out = lqr.variables.vrs(reaching.SIGNALS), lqr.variables.vrs(reaching.EXCITATIONS)
     y_out, u_in = body.variables.vrs(reaching.SIGNALS), body.variables.vrs(reaching.EXCITATIONS)
@@ -209,13 +221,12 @@ def run_all(plant_path: str, lqr_path: str, plan_path: str) -> list[dict]:
     plan = read_plan(plan_path)
     runs = []
     for case, extra in cases(plan):
-        variants = [("feedforward only", None, None, None)]
-        for strategy, r in DESIGNS:
+        variants = [("feedforward only", None, None)]
+        for design, controller in DESIGNS:
             for gains in ("time_varying", "scheduled"):
-                variants.append((f"{strategy}, r = {r:g}", gains, strategy, r))
-        for design, gains, strategy, r in variants:
-            kwargs = {} if gains is None else {"strategy": strategy, "r": r}
-            columns = play(plant_path, lqr_path, plan_path, gains, plant=extra, **kwargs)
+                variants.append((design, gains, controller))
+        for design, gains, controller in variants:
+            columns = play(plant_path, lqr_path, plan_path, gains, controller, plant=extra)
             runs.append(
                 {
                     "design": design,

@@ -19,6 +19,7 @@ use clap::{Parser, Subcommand};
 use forearm::FormulationKind;
 use forearm::plant::Tolerances;
 use forearm::scenario::{self, Trajectory};
+use std::ffi::OsStr;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
@@ -67,6 +68,16 @@ enum Task {
         /// with feedforward, written as reach.csv and reach.png (xtask/python/demo_reach.py).
         #[arg(long, conflicts_with = "muscles")]
         reach: bool,
+        /// A planned movement instead, played through the FMUs: time-varying against
+        /// scheduled gains and the feedforward alone, nominal, with a 2 kg hand load and
+        /// starting 5° off (xtask/python/movement.py): movement.csv, movement_metrics.csv,
+        /// movement.png.
+        #[arg(long, conflicts_with_all = ["muscles", "reach"])]
+        movement: bool,
+        /// The plan to play with --movement (the CSV of docs/planning.md); without it, the
+        /// test plan of `movement.py make-plan` is made in OUT_DIR/plan.csv.
+        #[arg(long, requires = "movement")]
+        plan: Option<PathBuf>,
     },
     /// Regenerate the thesis's figures from the library and the FMUs (data in DATA_DIR,
     /// PNGs in FIGURE_DIR) and the tables of docs/reproduction.md.
@@ -202,12 +213,20 @@ fn main() -> ExitCode {
             out_dir,
             muscles: None,
             reach: false,
+            movement: false,
+            ..
         } => demo(&out_dir),
         Task::Demo {
             out_dir,
             reach: true,
             ..
         } => demo_reach(&out_dir),
+        Task::Demo {
+            out_dir,
+            movement: true,
+            plan,
+            ..
+        } => demo_movement(plan.as_deref(), &out_dir),
         Task::Demo {
             out_dir,
             muscles: Some(set),
@@ -342,6 +361,56 @@ fn demo_reach(out_dir: &Path) -> Result<(), String> {
     run_demo("demo_reach.py", &fmus, out_dir)
 }
 
+/// A planned movement through the forearm's two packaged FMUs: `plan`, or the test plan.
+fn demo_movement(plan: Option<&Path>, out_dir: &Path) -> Result<(), String> {
+    let fmus = fmu::package_all()?;
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let plan = match plan {
+        Some(plan) => plan.to_path_buf(),
+        None => {
+            let made = out_dir.join("plan.csv");
+            run_python(
+                "movement.py",
+                &[OsStr::new("make-plan")],
+                &fmus,
+                &[made.as_os_str()],
+            )?;
+            made
+        }
+    };
+    let out_dir =
+        std::path::absolute(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    run_python(
+        "movement.py",
+        &[OsStr::new("run")],
+        &fmus,
+        &[plan.as_os_str(), out_dir.as_os_str()],
+    )
+}
+
+/// Runs `script` of xtask/python with the arguments `before`, the FMUs `fmus` and `after`.
+fn run_python(
+    script: &str,
+    before: &[&OsStr],
+    fmus: &[PathBuf],
+    after: &[&OsStr],
+) -> Result<(), String> {
+    let python = suite::python_env()?;
+    let script = root().join("xtask/python").join(script);
+    let status = std::process::Command::new(python)
+        .arg(&script)
+        .args(before)
+        .args(fmus)
+        .args(after)
+        .status()
+        .map_err(|e| format!("{}: {e}", script.display()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{} failed ({status})", script.display()))
+    }
+}
+
 /// The closed loop of a muscle set's FMUs: `set` is a project set's name (its FMUs are
 /// packaged with the project's) or a set file (packaged from it).
 fn demo_set(set: &str, out_dir: &Path) -> Result<(), String> {
@@ -363,19 +432,7 @@ fn demo_set(set: &str, out_dir: &Path) -> Result<(), String> {
 
 /// Runs `script` of xtask/python with the FMUs `fmus` and `out_dir`.
 fn run_demo(script: &str, fmus: &[PathBuf], out_dir: &Path) -> Result<(), String> {
-    let python = suite::python_env()?;
     let out_dir =
         std::path::absolute(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let script = root().join("xtask/python").join(script);
-    let status = std::process::Command::new(python)
-        .arg(&script)
-        .args(fmus)
-        .arg(&out_dir)
-        .status()
-        .map_err(|e| format!("{}: {e}", script.display()))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{} failed ({status})", script.display()))
-    }
+    run_python(script, &[], fmus, &[out_dir.as_os_str()])
 }

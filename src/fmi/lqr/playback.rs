@@ -1,7 +1,7 @@
 //! The planned movement the controller plays (`movement.*`): the plan read from its file and
 //! checked against the muscle set, and the gains along it, time-varying or scheduled.
 
-use super::design::{flag, setting, strategy};
+use super::design::{flag, integral_weight, setting, strategy};
 use crate::control::law::Law;
 use crate::control::linearize::state_vector;
 use crate::control::lqr::InputWeights;
@@ -49,15 +49,18 @@ impl<const N: usize, const M: usize> Playback<N, M> {
         let (u_d, _) = self.plan.at(now);
         let (_, measured) = self.plan.at(now - delay);
         let x_d = state_vector::<N, M>(&measured);
-        let gain = match &self.feedback {
+        let (gain, integral_gain) = match &self.feedback {
             Feedback::TimeVarying(gains) => gains.at(now),
-            Feedback::Scheduled(schedule) => schedule.at(x_d[0]).gain,
+            Feedback::Scheduled(schedule) => {
+                let law = schedule.at(x_d[0]);
+                (law.gain, law.integral_gain)
+            }
         };
         Law {
             x_op: x_d,
             u_op: u_d,
             gain,
-            integral_gain: [0.0; M],
+            integral_gain,
         }
     }
 
@@ -120,8 +123,8 @@ pub(super) fn playback<S: SetSpec, const M: usize, const N: usize>(
 }
 
 /// The settings a plan cannot be played with: the reference and schedule inputs (the plan is
-/// the reference), integral action (the time-varying design has no integral state) and the
-/// predictor (it predicts about one operating point).
+/// the reference), model following (its internal model runs the law about one reference) and
+/// the predictor (it predicts about one operating point).
 fn unsupported(values: &Store) -> Result<(), String> {
     let refused = [
         (Control::Tracking, "tracking: the plan is the reference"),
@@ -131,8 +134,8 @@ fn unsupported(values: &Store) -> Result<(), String> {
              schedule's gains along it)",
         ),
         (
-            Control::IntegralAction,
-            "integral_action: the design along the plan has no integral state",
+            Control::ModelFollowing,
+            "model_following: its internal model follows a reference, not a plan",
         ),
         (
             Control::Predictor,
@@ -174,8 +177,13 @@ pub(super) fn from_plan<const M: usize, const N: usize>(
     };
     let feedback = match choice::<MovementGains>(values, Stored::Control(Control::MovementGains)) {
         MovementGains::TimeVarying => Feedback::TimeVarying(
-            tvlqr::design(params, &plan, strategy(values), weights, tvlqr::STEP)
-                .map_err(|e| e.to_string())?,
+            tvlqr::design(
+                params,
+                &plan,
+                (strategy(values), weights, integral_weight(values)),
+                tvlqr::STEP,
+            )
+            .map_err(|e| e.to_string())?,
         ),
         MovementGains::Scheduled => {
             let grid = Grid {
@@ -184,7 +192,14 @@ pub(super) fn from_plan<const M: usize, const N: usize>(
                 points: setting(values, Control::SchedulePoints) as usize,
             };
             Feedback::Scheduled(
-                Schedule::design(params, strategy(values), weights, None, grid).map_err(|e| {
+                Schedule::design(
+                    params,
+                    strategy(values),
+                    weights,
+                    integral_weight(values),
+                    grid,
+                )
+                .map_err(|e| {
                     format!(
                         "movement.gains = scheduled: schedule.min_angle = {}, \
                          schedule.max_angle = {}, schedule.points = {}: {e}",

@@ -154,8 +154,9 @@ pub fn control_rows(rows: &mut Rows, names: &[&str], state: impl Fn(usize) -> St
         "movement.file",
         "Path of a planned movement to play (the CSV of `cargo xtask optimize`: time, the \
          excitations, the plant's states): read at the end of initialization, checked against \
-         this muscle set, and tracked about its states with its excitations fed forward; \
-         empty: no movement",
+         this muscle set, and tracked about its states with its excitations fed forward (with \
+         integral_action, of θ − θ_plan; tracking, scheduling, model_following and predictor \
+         are refused with it); empty: no movement",
         "",
     );
     rows.parameter(
