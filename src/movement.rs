@@ -249,7 +249,7 @@ mod tests {
         Movement {
             time: vec![0.0, 0.1, 0.25],
             excitation: vec![[0.1, 0.0], [0.5, 0.2], [1.0 / 3.0, 0.0]],
-            state: vec![state(0.0), state(-0.3), state(-0.7853981633974483)],
+            state: vec![state(0.0), state(-0.3), state(-std::f64::consts::FRAC_PI_4)],
         }
     }
 

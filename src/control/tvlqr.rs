@@ -320,8 +320,8 @@ mod tests {
         .unwrap();
         let (k, k_xi, _) = integral_gains(&lin.a, &lin.b, &q, weights, 30.0).unwrap();
         assert!(relative(&g.gain[2], &k) < 1e-12);
-        for i in 0..2 {
-            assert!((g.integral[2][i] - k_xi[i]).abs() <= 1e-12 * k_xi[i].abs());
+        for (got, expected) in g.integral[2].iter().zip(k_xi) {
+            assert!((got - expected).abs() <= 1e-12 * expected.abs());
         }
     }
 
