@@ -180,3 +180,29 @@ def test_fmi2_plays_the_plan_as_fmi3_does(plant_fmu, lqr_fmu, plant_fmu2, lqr_fm
     two = movement.play(str(plant_fmu2), str(lqr_fmu2), str(plan), **play)
     assert three["u1"].tobytes() == two["u1"].tobytes()
     assert three["elbow.angle"].tobytes() == two["elbow.angle"].tobytes()
+
+
+ELBOW6 = ("BIClong", "BICshort", "BRA", "TRIlong", "TRIlat", "TRImed")
+
+
+def test_another_sets_controller_plays_its_own_plan_and_refuses_the_forearms(plant_fmu, plan, tmp_path):
+    """The playback is generic over the muscle set: elbow6_lqr reads a plan in the general
+    layout's names, and the forearm's plan is refused for its header."""
+    plant6, lqr6 = (str(plant_fmu.parent / f"elbow6_{kind}.fmu") for kind in ("plant", "lqr"))
+    excitations = tuple(f"{m}.excitation" for m in ELBOW6)
+    own = tmp_path / "elbow6_plan.csv"
+    reach = reaching.Movement("flex", 0.0, -0.5)
+    movement.make_plan(plant6, lqr6, own, reach, muscles=ELBOW6, excitations=excitations)
+    six = {"muscles": ELBOW6, "excitations": excitations, "hold": 0.2}
+    m = movement.metrics(movement.play(plant6, lqr6, str(own), "time_varying", **six))
+    assert m["max"] < 1e-6, m
+    # Under a load the plan does not know of, the joint-position design with integral action
+    # holds it where the feedforward alone falls away.
+    design = movement.DESIGNS[3][1]
+    load = {"hand_mass": movement.HAND_LOAD}
+    loaded = movement.metrics(movement.play(plant6, lqr6, str(own), "time_varying", design, plant=load, **six))
+    alone = movement.metrics(movement.play(plant6, lqr6, str(own), None, plant=load, **six))
+    # Measured: 0.61° RMS against 72° (the feedforward alone ends 108° off).
+    assert loaded["rms"] < 1.0 and loaded["rms"] < alone["rms"] / 4, (loaded, alone)
+    message = initialization_error(lqr6, {"movement.file": str(plan)})
+    assert "plan header: column 2 must be `BIClong.excitation`, found `u1`" in message, message

@@ -42,20 +42,6 @@ REACH = reaching.Movement("flex", 0.0, -0.7854)
 PLAN_HOLD = 0.5
 #: How long the plan's end is held after it in a run, in s.
 HOLD = 1.0
-#: The plant outputs that make a plan row (docs/planning.md), after time and excitations.
-STATES = (
-    "elbow.angle",
-    "elbow.velocity",
-    "biceps.activation",
-    "triceps.activation",
-    "biceps.tendon_force",
-    "triceps.tendon_force",
-    "biceps.fiber_length",
-    "triceps.fiber_length",
-    "biceps.fiber_velocity",
-    "triceps.fiber_velocity",
-)
-HEADER = ("time", *reaching.EXCITATIONS, *STATES)
 #: The settling band around the plan's angle, in degrees.
 SETTLED = 0.1
 #: The hand load neither the plan nor the controller knows of, kg.
@@ -77,24 +63,41 @@ DESIGNS = (
 )
 
 
-def make_plan(plant_path: str, lqr_path: str, out: Path) -> None:
-    """Writes the test plan (see the module docs) to ``out``."""
+def columns(muscles, excitations) -> tuple[list[str], list[str]]:
+    """The plan's state columns and the signals y1 … yN of a set of ``muscles`` (docs/planning.md)."""
+    states = ["elbow.angle", "elbow.velocity"]
+    for quantity in ("activation", "tendon_force", "fiber_length", "fiber_velocity"):
+        states += [f"{m}.{quantity}" for m in muscles]
+    return states, [f"y{k}" for k in range(1, 3 + 3 * len(muscles))]
+
+
+def make_plan(
+    plant_path: str,
+    lqr_path: str,
+    out: Path,
+    reach: reaching.Movement = REACH,
+    muscles=reaching.MUSCLES,
+    excitations=reaching.EXCITATIONS,
+) -> None:
+    """Writes the test plan (see the module docs) to ``out``: by default the forearm's, for
+    another set its ``muscles`` and their ``excitations`` (``<muscle>.excitation``)."""
     duration = reaching.MOVE + PLAN_HOLD
     lqr = reaching.Slave(lqr_path, "lqr")
     lqr.set({"strategy": "joint_position", "r": 1e-5, "scheduling": True, "feedforward": True})
     lqr.initialize(duration)
     plant = reaching.Slave(plant_path, "plant")
-    plant.set({"initialization": "equilibrium", "initial.elbow.angle": REACH.start})
+    plant.set({"initialization": "equilibrium", "initial.elbow.angle": reach.start})
     plant.initialize(duration)
-    y_out, u_in, states = (plant.variables.vrs(n) for n in (reaching.SIGNALS, reaching.EXCITATIONS, STATES))
-    y_in, u_out = lqr.variables.vrs(reaching.SIGNALS), lqr.variables.vrs(reaching.EXCITATIONS)
+    state_names, signals = columns(muscles, excitations)
+    y_out, u_in, states = (plant.variables.vrs(n) for n in (signals, list(excitations), state_names))
+    y_in, u_out = lqr.variables.vrs(signals), lqr.variables.vrs(list(excitations))
     reference_in = lqr.variables.vrs(["reference.angle", "reference.velocity"])
     steps = round(duration / STEP)
     rows = []
     for k in range(steps + 1):
         t = k * STEP
         lqr.set_floats(y_in, plant.get_floats(y_out))
-        lqr.set_floats(reference_in, REACH.reference(t))
+        lqr.set_floats(reference_in, reach.reference(t))
         u = lqr.get_floats(u_out)
         rows.append([t, *u, *plant.get_floats(states)])
         if k == steps:
@@ -104,7 +107,7 @@ def make_plan(plant_path: str, lqr_path: str, out: Path) -> None:
         lqr.fmu.doStep(t, STEP)
     plant.free()
     lqr.free()
-    write_rows(out, HEADER, rows)
+    write_rows(out, ("time", *excitations, *state_names), rows)
 
 
 def write_rows(path: Path, header, rows) -> None:
@@ -132,11 +135,14 @@ def play(
     controller: dict | None = None,
     plant: dict | None = None,
     hold: float = HOLD,
+    muscles=reaching.MUSCLES,
+    excitations=reaching.EXCITATIONS,
 ) -> dict:
     """One run of the plan: the controller with ``movement.gains = gains`` and the parameters
     ``controller`` in closed loop, or with ``gains = None`` the plant driven by the plan's
-    excitations at each communication point. ``plant`` adds plant parameters. Returns the columns time, u1, u2, elbow.angle and
-    the plan's angle there (``plan.angle``), and ``warnings``."""
+    excitations at each communication point. ``plant`` adds plant parameters; ``muscles`` and
+    ``excitations`` name another set's. Returns the columns time, the excitations, elbow.angle
+    and the plan's angle there (``plan.angle``), and ``warnings``."""
     plan = read_plan(plan_path)
     start, end = plan["time"][0], plan["time"][-1]
     duration = end - start + hold
@@ -149,15 +155,17 @@ def play(
         lqr = reaching.Slave(lqr_path, "lqr")
         lqr.set({**(controller or {}), "movement.file": str(plan_path), "movement.gains": gains})
         lqr.initialize(duration)
-        y_in, u_out = lqr.variables.vrs(reaching.SIGNALS), lqr.variables.vrs(reaching.EXCITATIONS)
-    y_out, u_in = body.variables.vrs(reaching.SIGNALS), body.variables.vrs(reaching.EXCITATIONS)
+    _, signals = columns(muscles, excitations)
+    if lqr is not None:
+        y_in, u_out = lqr.variables.vrs(signals), lqr.variables.vrs(list(excitations))
+    y_out, u_in = body.variables.vrs(signals), body.variables.vrs(list(excitations))
     angle = body.variables.vrs(["elbow.angle"])
     steps = round(duration / STEP)
     rows = []
     for k in range(steps + 1):
         t = k * STEP
         if lqr is None:
-            u = [float(np.interp(start + t, plan["time"], plan[name])) for name in reaching.EXCITATIONS]
+            u = [float(np.interp(start + t, plan["time"], plan[name])) for name in excitations]
         else:
             lqr.set_floats(y_in, body.get_floats(y_out))
             u = lqr.get_floats(u_out)
@@ -170,13 +178,14 @@ def play(
         if lqr is not None:
             lqr.fmu.doStep(t, STEP)
     data = np.array(rows)
-    columns = {n: data[:, k] for k, n in enumerate(("time", "u1", "u2", "elbow.angle", "plan.angle"))}
-    columns["warnings"] = body.warnings + (lqr.warnings if lqr else [])
-    columns["plan_duration"] = end - start
+    names = ("time", *excitations, "elbow.angle", "plan.angle")
+    result = {n: data[:, k] for k, n in enumerate(names)}
+    result["warnings"] = body.warnings + (lqr.warnings if lqr else [])
+    result["plan_duration"] = end - start
     body.free()
     if lqr is not None:
         lqr.free()
-    return columns
+    return result
 
 
 def metrics(columns: dict) -> dict:

@@ -366,7 +366,8 @@ fn demo_movement(plan: Option<&Path>, out_dir: &Path) -> Result<(), String> {
     let fmus = fmu::package_all()?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let plan = match plan {
-        Some(plan) => plan.to_path_buf(),
+        // The controller opens it: a path that does not depend on its working directory.
+        Some(plan) => std::path::absolute(plan).map_err(|e| format!("{}: {e}", plan.display()))?,
         None => {
             let made = out_dir.join("plan.csv");
             run_python(
