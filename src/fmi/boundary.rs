@@ -60,29 +60,25 @@ pub fn c_string(text: &str) -> CString {
     CString::new(text.replace('\0', " ")).expect("NULs replaced")
 }
 
-/// fmi3SetString, fmi2SetString: the importer's NUL-terminated texts, each checked for
-/// null and UTF-8, handed to the instance (which copies them).
+/// fmi3SetString, fmi2SetString: the importer's NUL-terminated texts, each null or not
+/// UTF-8 refused by the instance after it has checked the value references.
 pub fn set_strings<M: Model, S: Sink>(
     i: &mut Instance<M, S>,
     vrs: &[u32],
     values: &[*const std::ffi::c_char],
 ) -> super::instance::Status {
-    let function = S::VERSION.names().set_string;
-    let mut texts = Vec::with_capacity(values.len());
-    for (k, &p) in values.iter().enumerate() {
-        if p.is_null() {
-            return i.error(format!("{function}: values[{k}] is null"));
-        }
-        // SAFETY: a non-null fmi3String or fmi2String is NUL-terminated (the standards'
-        // contract on the importer).
-        let text = unsafe { std::ffi::CStr::from_ptr(p) };
-        match text.to_str() {
-            Ok(text) => texts.push(text),
-            Err(_) => {
-                return i.error(format!("{function}: values[{k}] = {text:?} is not UTF-8"));
+    let texts: Vec<Result<&str, &str>> = values
+        .iter()
+        .map(|&p| {
+            if p.is_null() {
+                return Err("is null");
             }
-        }
-    }
+            // SAFETY: a non-null fmi3String or fmi2String is NUL-terminated (the standards'
+            // contract on the importer).
+            let text = unsafe { std::ffi::CStr::from_ptr(p) };
+            text.to_str().map_err(|_| "is not UTF-8")
+        })
+        .collect();
     i.set_string(vrs, &texts)
 }
 

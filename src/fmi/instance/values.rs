@@ -371,8 +371,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
     }
 
     /// fmi3SetString, fmi2SetString: every value reference and text is checked before any
-    /// is applied; the texts are copied.
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Status {
+    /// is applied (a text the C boundary could not read carries why); the texts are copied.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Result<&str, &str>]) -> Status {
         let f = self.names().set_string;
         if let Err(status) = self.check(f, allowed::SET) {
             return status;
@@ -380,7 +380,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
-        for (&vr, text) in vrs.iter().zip(values) {
+        let mut texts = Vec::with_capacity(values.len());
+        for (k, (&vr, text)) in vrs.iter().zip(values).enumerate() {
             let v = match self.variable(f, vr, Access::String) {
                 Ok(v) => v,
                 Err(status) => return status,
@@ -388,11 +389,15 @@ impl<M: Model, S: Sink> Instance<M, S> {
             if let Err(status) = self.settable(f, v) {
                 return status;
             }
-            if text.contains('\0') {
-                return self.error(format!("{f}: {} = {text:?} contains a NUL", v.name));
+            match text {
+                Err(why) => return self.error(format!("{f}: {}: values[{k}] {why}", v.name)),
+                Ok(text) if text.contains('\0') => {
+                    return self.error(format!("{f}: {} = {text:?} contains a NUL", v.name));
+                }
+                Ok(text) => texts.push(*text),
             }
         }
-        for (&vr, text) in vrs.iter().zip(values) {
+        for (&vr, text) in vrs.iter().zip(texts) {
             self.model.set_string(vr, text);
         }
         self.initialized = false;
