@@ -37,6 +37,10 @@ use thiserror::Error;
 /// step, so that the gains do not depend on how the plan's rows are spaced.
 pub const STEP: f64 = 2.5e-4;
 
+/// The longest plan designed for, s: 4 million steps of [`STEP`] (seconds of design time
+/// for the forearm; a movement lasts seconds).
+pub const MAX_SPAN: f64 = 1000.0;
+
 /// The gains at the plan's rows (the last the infinite-horizon design's at its end).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gains<const N: usize, const M: usize> {
@@ -53,6 +57,8 @@ pub enum TvlqrError {
     End { time: f64, source: DesignError },
     #[error("the plan's linearisation at t = {time} s is not finite")]
     NotFinite { time: f64 },
+    #[error("the plan spans {span} s: at most {MAX_SPAN} s are designed for")]
+    Span { span: f64 },
     #[error(
         "the Riccati recursion broke down at t = {time} s (R h + ΓᵀPΓ is not positive definite)"
     )]
@@ -135,6 +141,10 @@ pub fn design<const N: usize, const M: usize>(
 ) -> Result<Gains<N, M>, TvlqrError> {
     let rows = plan.time.len();
     let end = plan.time[rows - 1];
+    let span = end - plan.time[0];
+    if span > MAX_SPAN {
+        return Err(TvlqrError::Span { span });
+    }
     let last = (plan.excitation[rows - 1], plan.state[rows - 1]);
     let lin = linear_model::<N, M>(p, last, end)?;
     let integral = integral_weight.is_some();
@@ -323,6 +333,22 @@ mod tests {
         for (got, expected) in g.integral[2].iter().zip(k_xi) {
             assert!((got - expected).abs() <= 1e-12 * expected.abs());
         }
+    }
+
+    /// A plan longer than [`MAX_SPAN`] is refused before any design work.
+    #[test]
+    fn a_plan_longer_than_the_limit_is_refused() {
+        let p = Params::default();
+        let mut plan = hold(&p, 0.0, 0.01, 0.01);
+        plan.time[1] = 2.0 * MAX_SPAN;
+        let weights = InputWeights::default();
+        let e = design::<8, 2>(&p, &plan, (Strategy::FullState, weights, None), STEP).unwrap_err();
+        assert_eq!(
+            e,
+            TvlqrError::Span {
+                span: 2.0 * MAX_SPAN
+            }
+        );
     }
 
     /// With integral action a held posture's gains converge, as without, to within the

@@ -17,6 +17,7 @@ import sys
 
 import numpy as np
 import pytest
+from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
 from conftest import REPO_ROOT
@@ -121,6 +122,12 @@ def test_a_bad_plan_is_an_error_naming_the_file_line_column_and_value(
     missing = tmp_path / "missing.csv"
     message = initialization_error(lqr, {"movement.file": str(missing)})
     assert str(missing) in message, message
+    # A plan made for another arm: the controller's tendon 1 mm longer puts every row's
+    # biceps fibre 1 mm off its geometry, a hundred times the 10 µm allowed.
+    slack = next(v for v in read_model_description(str(lqr)).modelVariables if v.name == "biceps.tendon_slack_length")
+    lqr_values = {"movement.file": str(plan), "biceps.tendon_slack_length": float(slack.start) + 1e-3}
+    message = initialization_error(lqr, lqr_values)
+    assert "plan line 2: biceps.fiber_length" in message and "another arm" in message, message
     # Combinations the playback does not support are refused, not ignored.
     message = initialization_error(lqr, {"movement.file": str(plan), "predictor": True})
     assert "not supported with predictor" in message, message

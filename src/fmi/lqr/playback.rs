@@ -158,9 +158,13 @@ pub(super) fn from_plan<const M: usize, const N: usize>(
     for (k, s) in plan.state.iter().enumerate() {
         let x = <ForceVelocity as Formulation<N, M>>::state(s);
         let own = <ForceVelocity as Formulation<N, M>>::physical(params, &x);
-        if let Some(i) = (0..M)
-            .find(|&i| (own.fiber_length[i] - s.fiber_length[i]).abs() > FIBER_LENGTH_TOLERANCE)
-        {
+        // Not within: a NaN (a tendon force beyond the tendon's law) is refused too.
+        let off = |i: usize| {
+            let gap = (own.fiber_length[i] - s.fiber_length[i]).abs();
+            gap.partial_cmp(&FIBER_LENGTH_TOLERANCE)
+                .is_none_or(|o| o.is_gt())
+        };
+        if let Some(i) = (0..M).find(|&i| off(i)) {
             return Err(format!(
                 "plan line {}: {}.fiber_length = {} m, but this controller's parameters give \
                  {} m at its elbow.angle and tendon_force: the plan was made for another arm",
