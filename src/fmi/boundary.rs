@@ -60,6 +60,28 @@ pub fn c_string(text: &str) -> CString {
     CString::new(text.replace('\0', " ")).expect("NULs replaced")
 }
 
+/// fmi3SetString, fmi2SetString: the importer's NUL-terminated texts, each null or not
+/// UTF-8 refused by the instance after it has checked the value references.
+pub fn set_strings<M: Model, S: Sink>(
+    i: &mut Instance<M, S>,
+    vrs: &[u32],
+    values: &[*const std::ffi::c_char],
+) -> super::instance::Status {
+    let texts: Vec<Result<&str, &str>> = values
+        .iter()
+        .map(|&p| {
+            if p.is_null() {
+                return Err("is null");
+            }
+            // SAFETY: a non-null fmi3String or fmi2String is NUL-terminated (the standards'
+            // contract on the importer).
+            let text = unsafe { std::ffi::CStr::from_ptr(p) };
+            text.to_str().map_err(|_| "is not UTF-8")
+        })
+        .collect();
+    i.set_string(vrs, &texts)
+}
+
 /// Boxes `instance` and registers its address; returns the pointer for the importer.
 pub fn register<M: Model, S: Sink>(instance: Instance<M, S>) -> *mut c_void {
     let pointer = Box::into_raw(Box::new(Handle {
