@@ -32,6 +32,8 @@ import replay  # noqa: E402
 
 import reference_model as rm  # noqa: E402
 
+pytestmark = pytest.mark.rust
+
 REACH = (0.0, -0.7854)
 REVERSE = (-0.7854, 0.0)
 
@@ -92,3 +94,25 @@ def test_a_problem_without_solution_writes_no_plan(tmp_path, to, duration, reaso
     assert done.returncode != 0
     assert "no movement found" in done.stderr and reason in done.stderr, done.stderr
     assert not out.exists() and not out.with_suffix(".json").exists()
+
+
+def test_the_planned_reach_plays_through_the_fmus(tmp_path, plant_fmu, lqr_fmu):
+    """Issue 17, item 4: the plan as the controller FMU's movement (feedforward and
+    time-varying LQR) in fmpy. Bounds from docs/control.md's measured table, ×1.5: nominal
+    0.0017° RMS (full state); 2 kg hand load 0.378° RMS, joint position with integral action;
+    the plan's excitations alone under the load 55.6° RMS."""
+    sys.path.insert(0, str(REPO_ROOT / "xtask" / "python"))
+    import movement
+
+    path, _ = rust_plan(tmp_path, *REACH, 100)
+
+    def rms(gains, controller=None, **kwargs):
+        columns = movement.play(str(plant_fmu), str(lqr_fmu), str(path), gains, controller, **kwargs)
+        return movement.metrics(columns)["rms"]
+
+    assert rms("time_varying") < 1.5 * 0.0017
+    joint_integral = dict(movement.DESIGNS)["joint_position, r = 1e-5, integral"]
+    load = {"hand_mass": 2.0}
+    tracked = rms("time_varying", joint_integral, plant=load)
+    assert tracked < 1.5 * 0.378, tracked
+    assert rms(None, plant=load) > 50 * tracked

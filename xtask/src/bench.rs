@@ -779,6 +779,21 @@ fn limit_section(report: &mut Report, core: &Core, fmu: &FmuSteps) {
 
 /// The peers beside forearm_plant.fmu driven the way they are (`free`: two doSteps, at the
 /// pulse's edges) and at 1 ms (`stepped`), both per 3 s of the active scenario.
+/// The movement planner against OpenSim Moco (issue 17), when the peers are installed.
+fn planning_section(report: &mut Report, install: bool) -> Result<(), String> {
+    let Some(table) = peers::planning(install)? else {
+        return Ok(());
+    };
+    report.heading("7. Planning a movement: the project's planner and OpenSim Moco, this run");
+    report.line(
+        "Direct collocation of the reach θ = 0 → −π/4 in 0.5 s at minimum ∫Σu² dt, \
+         Hermite–Simpson, the same mesh and IPOPT tolerance; Moco on the peer elbow with the \
+         thesis's paths and DeGrooteFregly2016 muscles (docs/planning.md).\n",
+    );
+    report.line(table);
+    Ok(())
+}
+
 fn peers_section(
     report: &mut Report,
     install: bool,
@@ -917,6 +932,7 @@ pub fn run(options: &Options) -> Result<(), String> {
     // Reset and initialisation included, as the peers' times include their set-up.
     let free = sample(|| fmu_instance.run_free(&active)).median;
     let ratios = peers_section(&mut report, options.peers, free, fmu_run)?;
+    planning_section(&mut report, options.peers)?;
 
     report.heading("Targets (issue 8)");
     let check = |met: bool| if met { "met" } else { "NOT met" };

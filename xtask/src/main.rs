@@ -76,7 +76,8 @@ enum Task {
         #[arg(long, conflicts_with_all = ["muscles", "reach"])]
         movement: bool,
         /// The plan to play with --movement (the CSV of docs/planning.md); without it, the
-        /// test plan of `movement.py make-plan` is made in OUT_DIR/plan.csv.
+        /// reach θ = 0 → −π/4 in 0.5 s is planned into OUT_DIR/plan.csv (`cargo xtask
+        /// optimize`).
         #[arg(long, requires = "movement")]
         plan: Option<PathBuf>,
     },
@@ -374,14 +375,10 @@ fn demo_movement(plan: Option<&Path>, out_dir: &Path) -> Result<(), String> {
         // The controller opens it: a path that does not depend on its working directory.
         Some(plan) => std::path::absolute(plan).map_err(|e| format!("{}: {e}", plan.display()))?,
         None => {
-            let made = out_dir.join("plan.csv");
-            run_python(
-                "movement.py",
-                &[OsStr::new("make-plan")],
-                &fmus,
-                &[made.as_os_str()],
-            )?;
-            made
+            let planned = std::path::absolute(out_dir.join("plan.csv"))
+                .map_err(|e| format!("{}: {e}", out_dir.display()))?;
+            optimize::plan_reach(&planned)?;
+            planned
         }
     };
     let out_dir =

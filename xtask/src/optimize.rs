@@ -67,6 +67,29 @@ pub struct OptimizeArgs {
     out: PathBuf,
 }
 
+/// The reach, θ = 0 → −π/4 in 0.5 s at minimum summed squared excitation on 100
+/// intervals, planned into `out` (the movement demo's plan).
+pub fn plan_reach(out: &Path) -> Result<(), String> {
+    run(&OptimizeArgs {
+        from: 0.0,
+        to: -std::f64::consts::FRAC_PI_4,
+        duration: 0.5,
+        free_duration: None,
+        intervals: 100,
+        scheme: Scheme::HermiteSimpson.name().into(),
+        tol: 1e-8,
+        excitation_weight: 1.0,
+        activation_weight: 0.0,
+        tendon_force_weight: 0.0,
+        jerk_weight: 0.0,
+        time_weight: 0.0,
+        muscles: "forearm".into(),
+        refine: false,
+        verbose: false,
+        out: out.to_path_buf(),
+    })
+}
+
 pub fn run(args: &OptimizeArgs) -> Result<(), String> {
     let scheme = Scheme::from_name(&args.scheme)
         .ok_or_else(|| format!("--scheme {}: hermite_simpson or trapezoidal", args.scheme))?;
