@@ -159,6 +159,44 @@ fn peer(value: &Value) -> Result<Peer, String> {
     })
 }
 
+/// Issue 17's side by side, in this run: the project's planner (this xtask's `optimize`)
+/// against OpenSim Moco on the peer elbow with the thesis's paths, the reach θ = 0 → −π/4 in
+/// 0.5 s on 25 and 50 intervals at tolerance 1e-4, three alternating repeats
+/// (xtask/python/planning/compare_moco.py). Returns its Markdown report, or `Ok(None)`
+/// without an up-to-date target/bench-venv.
+pub fn planning(install: bool) -> Result<Option<String>, String> {
+    let Some(python) = bench_env(install)? else {
+        return Ok(None);
+    };
+    let xtask = std::env::current_exe().map_err(|e| format!("xtask's own path: {e}"))?;
+    let dir = target_dir()?.join("bench-planning");
+    let project = format!(
+        "{} optimize --from {{theta0}} --to {{theta1}} --duration {{duration}} --intervals {{K}} \
+         --tol {{tol}} --out {{dir}}/project_{{K}}.csv",
+        xtask.display()
+    );
+    let script = root().join("xtask/python/planning/compare_moco.py");
+    let status = Command::new(&python)
+        .arg(&script)
+        .arg("--dir")
+        .arg(&dir)
+        .args(["--geometry", "thesis", "--tol", "1e-4", "--repeats", "3"])
+        .arg("--moco-python")
+        .arg(&python)
+        .arg("--project-cmd")
+        .arg(project)
+        .stdout(Stdio::null())
+        .status()
+        .map_err(|e| format!("{}: {e}", script.display()))?;
+    if !status.success() {
+        return Err(format!("compare_moco.py failed: {status}"));
+    }
+    let report = dir.join("compare_moco.md");
+    fs::read_to_string(&report)
+        .map(Some)
+        .map_err(|e| format!("{}: {e}", report.display()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -206,42 +244,4 @@ mod tests {
         let missing = r#"{"peers": {"mujoco": {"name": "mujoco"}}}"#;
         assert!(parse(missing).unwrap_err().contains("peer mujoco"));
     }
-}
-
-/// Issue 17's side by side, in this run: the project's planner (this xtask's `optimize`)
-/// against OpenSim Moco on the peer elbow with the thesis's paths, the reach θ = 0 → −π/4 in
-/// 0.5 s on 25 and 50 intervals at tolerance 1e-4, three alternating repeats
-/// (xtask/python/planning/compare_moco.py). Returns its Markdown report, or `Ok(None)`
-/// without an up-to-date target/bench-venv.
-pub fn planning(install: bool) -> Result<Option<String>, String> {
-    let Some(python) = bench_env(install)? else {
-        return Ok(None);
-    };
-    let xtask = std::env::current_exe().map_err(|e| format!("xtask's own path: {e}"))?;
-    let dir = target_dir()?.join("bench-planning");
-    let project = format!(
-        "{} optimize --from {{theta0}} --to {{theta1}} --duration {{duration}} --intervals {{K}} \
-         --tol {{tol}} --out {{dir}}/project_{{K}}.csv",
-        xtask.display()
-    );
-    let script = root().join("xtask/python/planning/compare_moco.py");
-    let status = Command::new(&python)
-        .arg(&script)
-        .arg("--dir")
-        .arg(&dir)
-        .args(["--geometry", "thesis", "--tol", "1e-4", "--repeats", "3"])
-        .arg("--moco-python")
-        .arg(&python)
-        .arg("--project-cmd")
-        .arg(project)
-        .stdout(Stdio::null())
-        .status()
-        .map_err(|e| format!("{}: {e}", script.display()))?;
-    if !status.success() {
-        return Err(format!("compare_moco.py failed: {status}"));
-    }
-    let report = dir.join("compare_moco.md");
-    fs::read_to_string(&report)
-        .map(Some)
-        .map_err(|e| format!("{}: {e}", report.display()))
 }
