@@ -37,9 +37,9 @@ use thiserror::Error;
 /// step, so that the gains do not depend on how the plan's rows are spaced.
 pub const STEP: f64 = 2.5e-4;
 
-/// The longest plan designed for, s: 4 million steps of [`STEP`] (seconds of design time
-/// for the forearm; a movement lasts seconds).
-pub const MAX_SPAN: f64 = 1000.0;
+/// The longest plan designed for, s: 240 000 steps of [`STEP`] (about 4 s of design time
+/// for the forearm, 30 s for elbow6, measured; a movement lasts seconds).
+pub const MAX_SPAN: f64 = 60.0;
 
 /// The gains at the plan's rows (the last the infinite-horizon design's at its end).
 #[derive(Debug, Clone, PartialEq)]
@@ -57,7 +57,7 @@ pub enum TvlqrError {
     End { time: f64, source: DesignError },
     #[error("the plan's linearisation at t = {time} s is not finite")]
     NotFinite { time: f64 },
-    #[error("the plan spans {span} s: at most {MAX_SPAN} s are designed for")]
+    #[error("the plan spans {span:.6e} s: at most {MAX_SPAN} s are designed for")]
     Span { span: f64 },
     #[error(
         "the Riccati recursion broke down at t = {time} s (R h + ΓᵀPΓ is not positive definite)"
@@ -115,9 +115,10 @@ fn linear_model<const N: usize, const M: usize>(
     p: &Params<M>,
     (u, s): ([f64; M], PhysicalState<M>),
     t: f64,
+    mode: Mode,
 ) -> Result<Linearization<N, M>, TvlqrError> {
     let x = state_vector::<N, M>(&s);
-    let (a, b) = jacobians(p, &x, u, mode(&s));
+    let (a, b) = jacobians(p, &x, u, mode);
     if !(a.iter().chain(b.iter()).all(|v| v.is_finite())) {
         return Err(TvlqrError::NotFinite { time: t });
     }
@@ -146,7 +147,9 @@ pub fn design<const N: usize, const M: usize>(
         return Err(TvlqrError::Span { span });
     }
     let last = (plan.excitation[rows - 1], plan.state[rows - 1]);
-    let lin = linear_model::<N, M>(p, last, end)?;
+    // The end held at rest is designed taut, as the controller's posture designs are: in the
+    // slack mode a slack tendon's held force would be an uncontrollable mode.
+    let lin = linear_model::<N, M>(p, last, end, 0)?;
     let integral = integral_weight.is_some();
     let extra = usize::from(integral);
     let state_weight = strategy.state_weight(p, &lin);
@@ -179,7 +182,8 @@ pub fn design<const N: usize, const M: usize>(
         let (qh, rh) = (&q * h, &r * h);
         for s in (0..steps).rev() {
             let t = t0 + (s as f64 + 0.5) * h;
-            let lin = linear_model::<N, M>(p, plan.at(t), t)?;
+            let row = plan.at(t);
+            let lin = linear_model::<N, M>(p, row, t, mode(&row.1))?;
             let (a, b) = augmented(&lin, integral);
             let (phi, gamma) = discretize(&a, &b, h);
             let gp = gamma.tr_mul(&pm);

@@ -11,6 +11,7 @@
 //! Every callback catches panics and reports a non-finite value as an evaluation error, which
 //! makes IPOPT shorten its step instead of carrying on with NaN.
 
+use std::cell::Cell;
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Mutex;
@@ -139,7 +140,6 @@ pub struct Options {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
     pub w: Vec<f64>,
-    pub objective: f64,
     pub iterations: u32,
     /// IPOPT's ApplicationReturnStatus.
     pub status: i32,
@@ -153,6 +153,9 @@ impl Solution {
         matches!(self.status, 0 | 1)
     }
 }
+
+/// IPOPT's Invalid_Option status.
+const INVALID_OPTION: i32 = -12;
 
 /// IPOPT's name of an ApplicationReturnStatus (IpReturnCodes_inc.h).
 pub fn status_name(status: i32) -> &'static str {
@@ -181,23 +184,27 @@ pub fn status_name(status: i32) -> &'static str {
 
 struct Context<'a> {
     nlp: &'a dyn Nlp,
-    iterations: u32,
+    iterations: Cell<u32>,
 }
 
 /// # Safety
 /// `data` is the `Context` handed to `IpoptSolve`; `x` holds `n` numbers.
-unsafe fn with<'a>(
-    data: *mut c_void,
-    n: Index,
-    x: *mut Number,
-) -> (&'a mut Context<'a>, &'a [f64]) {
-    // SAFETY: IPOPT passes back the user data pointer and an x of length n.
+unsafe fn with<'a>(data: *mut c_void, n: Index, x: *mut Number) -> (&'a Context<'a>, &'a [f64]) {
+    // SAFETY: IPOPT passes back the user data pointer, a Context that outlives the solve,
+    // and an x of length n; both are only read.
     unsafe {
         (
-            &mut *(data as *mut Context),
+            &*(data as *const Context),
             std::slice::from_raw_parts(x, n as usize),
         )
     }
+}
+
+/// # Safety
+/// `data` is the `Context` handed to `IpoptSolve`.
+unsafe fn context<'a>(data: *mut c_void) -> &'a Context<'a> {
+    // SAFETY: as in `with`.
+    unsafe { &*(data as *const Context) }
 }
 
 fn guarded(f: impl FnOnce() -> bool) -> Bool {
@@ -267,7 +274,7 @@ unsafe extern "C" fn eval_jac_g(
     guarded(|| {
         // SAFETY: `data` is the Context; the arrays hold nele entries; x is null when IPOPT
         // asks for the structure.
-        let c = unsafe { &mut *(data as *mut Context) };
+        let c = unsafe { context(data) };
         let nele = nele as usize;
         if values.is_null() {
             let (r, k) = c.nlp.jacobian_structure();
@@ -301,7 +308,7 @@ unsafe extern "C" fn eval_h(
     guarded(|| {
         // SAFETY: `data` is the Context; the arrays hold nele entries, lambda m; x and lambda
         // are null when IPOPT asks for the structure.
-        let c = unsafe { &mut *(data as *mut Context) };
+        let c = unsafe { context(data) };
         let Some((r, k)) = c.nlp.hessian_structure() else {
             return false;
         };
@@ -337,8 +344,8 @@ unsafe extern "C" fn intermediate(
 ) -> Bool {
     guarded(|| {
         // SAFETY: `data` is the Context.
-        let c = unsafe { &mut *(data as *mut Context) };
-        c.iterations = iteration.max(0) as u32;
+        let c = unsafe { context(data) };
+        c.iterations.set(iteration.max(0) as u32);
         true
     })
 }
@@ -353,13 +360,27 @@ pub fn solve(nlp: &dyn Nlp, start: &[f64], options: Options) -> Solution {
         .unwrap_or_else(|poisoned| poisoned.into_inner());
     let (n, m) = (nlp.variables(), nlp.constraints());
     let (mut lower, mut upper) = nlp.bounds();
+    let (rows, columns) = nlp.jacobian_structure();
+    // IPOPT reads and writes these lengths through raw pointers.
+    assert!(
+        start.len() == n && lower.len() == n && upper.len() == n && rows.len() == columns.len(),
+        "the NLP's start, bounds and Jacobian structure must match its dimensions"
+    );
+    assert!(
+        nlp.hessian_structure()
+            .is_none_or(|(r, c)| r.len() == c.len()),
+        "the Hessian's structure must have as many rows as columns"
+    );
     let (mut g_lower, mut g_upper) = (vec![0.0; m], vec![0.0; m]);
     let nele = nlp.jacobian_structure().0.len();
     let hessian = nlp.hessian_structure().map_or(0, |(r, _)| r.len());
     let mut w = start.to_vec();
     let mut g = vec![0.0; m];
     let mut objective = f64::NAN;
-    let mut context = Context { nlp, iterations: 0 };
+    let context = Context {
+        nlp,
+        iterations: Cell::new(0),
+    };
     let started = Instant::now();
     // SAFETY: the arrays outlive the problem, which is freed before they are; IPOPT copies
     // the bounds at creation; the callbacks get the Context through the user data pointer.
@@ -390,15 +411,17 @@ pub fn solve(nlp: &dyn Nlp, start: &[f64], options: Options) -> Solution {
         } else {
             "limited-memory"
         };
+        // Every option is the planner's: no ipopt.opt from the working directory.
+        let mut accepted = true;
         for (key, value) in [
             ("hessian_approximation", approximation),
             ("linear_solver", "mumps"),
             ("sb", "yes"),
+            ("option_file_name", ""),
         ] {
             let (key, value) = (text(key), text(value));
-            let accepted =
-                AddIpoptStrOption(problem, key.as_ptr().cast_mut(), value.as_ptr().cast_mut());
-            assert!(accepted != 0, "IPOPT knows its option {key:?}");
+            accepted &=
+                AddIpoptStrOption(problem, key.as_ptr().cast_mut(), value.as_ptr().cast_mut()) != 0;
         }
         // No relaxed bounds: Ft ≥ 0 exactly, or the complementarity penalty could go negative.
         let mut numbers = vec![
@@ -415,16 +438,23 @@ pub fn solve(nlp: &dyn Nlp, start: &[f64], options: Options) -> Solution {
         }
         for (key, value) in numbers {
             let key = text(key);
-            let accepted = AddIpoptNumOption(problem, key.as_ptr().cast_mut(), value);
-            assert!(accepted != 0, "IPOPT knows its option {key:?}");
+            accepted &= AddIpoptNumOption(problem, key.as_ptr().cast_mut(), value) != 0;
         }
         for (key, value) in [
             ("max_iter", options.max_iterations),
             ("print_level", options.print_level),
         ] {
             let key = text(key);
-            let accepted = AddIpoptIntOption(problem, key.as_ptr().cast_mut(), value);
-            assert!(accepted != 0, "IPOPT knows its option {key:?}");
+            accepted &= AddIpoptIntOption(problem, key.as_ptr().cast_mut(), value) != 0;
+        }
+        if !accepted {
+            FreeIpoptProblem(problem);
+            return Solution {
+                w,
+                iterations: 0,
+                status: INVALID_OPTION,
+                seconds: 0.0,
+            };
         }
         SetIntermediateCallback(problem, intermediate);
         let status = IpoptSolve(
@@ -435,15 +465,14 @@ pub fn solve(nlp: &dyn Nlp, start: &[f64], options: Options) -> Solution {
             std::ptr::null_mut(),
             std::ptr::null_mut(),
             std::ptr::null_mut(),
-            (&mut context as *mut Context).cast(),
+            (&context as *const Context).cast_mut().cast(),
         );
         FreeIpoptProblem(problem);
         status
     };
     Solution {
         w,
-        objective,
-        iterations: context.iterations,
+        iterations: context.iterations.get(),
         status,
         seconds: started.elapsed().as_secs_f64(),
     }

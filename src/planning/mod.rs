@@ -2,6 +2,7 @@
 //! point-to-point movement between rest postures that minimises a cost, by direct
 //! collocation of the force–velocity formulation solved with IPOPT (docs/planning.md).
 
+pub mod mesh;
 pub mod problem;
 pub mod replay;
 pub mod transcription;

@@ -141,6 +141,20 @@ impl Problem {
         ] {
             check(name, w, w >= 0.0, "must be zero or positive")?;
         }
+        if c.final_time > 0.0 && matches!(self.duration, Duration::Fixed(_)) {
+            return Err(InvalidValue::new(
+                "final_time_weight",
+                c.final_time,
+                "prices a free duration only: give the duration's bounds too",
+            ));
+        }
+        if c.excitation + c.activation + c.tendon_force + c.jerk + c.final_time == 0.0 {
+            return Err(InvalidValue::new(
+                "excitation_weight",
+                c.excitation,
+                "the cost needs a positive weight: with all weights zero every movement is optimal",
+            ));
+        }
         let intervals = self.intervals as f64;
         check(
             "intervals",

@@ -36,6 +36,37 @@ impl<const N: usize, const M: usize> OdeSystem<N> for Driven<'_, M> {
     }
 }
 
+/// How a movement's open-loop replay compares with it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Check {
+    /// Replayed minus planned angle at the end, in degrees.
+    pub final_error_deg: f64,
+    /// RMS of the angle difference over the movement's rows, in degrees.
+    pub rms_deg: f64,
+    /// The replay's final angular velocity in rad/s.
+    pub final_velocity: f64,
+}
+
+/// The movement's excitations replayed from its first state ([`replay`] at rtol 1e-10)
+/// against its angles.
+pub fn check<const N: usize, const M: usize>(
+    p: &Params<M>,
+    movement: &Movement<M>,
+) -> Result<Check, IntegrationError> {
+    let states = replay::<N, M>(p, movement, 1e-10)?;
+    let differences: Vec<f64> = states
+        .iter()
+        .zip(&movement.state)
+        .map(|(r, s)| (r.angle - s.angle).to_degrees())
+        .collect();
+    let squares: f64 = differences.iter().map(|d| d * d).sum();
+    Ok(Check {
+        final_error_deg: differences[differences.len() - 1],
+        rms_deg: (squares / differences.len() as f64).sqrt(),
+        final_velocity: states[states.len() - 1].velocity,
+    })
+}
+
 /// The states reached at the movement's times from its first state under its excitations,
 /// integrated row to row (the excitations kink there) with the relative tolerance `rtol` and
 /// an absolute one of `rtol` times each state's nominal size.

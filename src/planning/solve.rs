@@ -2,8 +2,9 @@
 //! back as a [`Movement`].
 
 use super::ipopt::{self, Nlp, Options, status_name};
-use super::problem::Problem;
-use super::replay::physical;
+use super::mesh;
+use super::problem::{Duration, Problem};
+use super::replay::{Check, check, physical};
 use super::transcription::{COMPLEMENTARITY_WEIGHT, Transcription};
 use crate::control::linearize::state_vector;
 use crate::movement::Movement;
@@ -17,6 +18,8 @@ const MAX_ITERATIONS: i32 = 3000;
 /// The largest (Ft/Fo)(σ/σ_nominal) a plan may keep: a slack rate of 1 % of σ_nominal at a
 /// force of 1e-7 Fo.
 const COMPLEMENTARITY_TOLERANCE: f64 = 1e-9;
+/// The largest final angle error (°) of a plan's open-loop replay: the issue's check.
+pub const REPLAY_TOLERANCE_DEG: f64 = 0.5;
 /// The taut phase's iteration limit: it converges in a few dozen or not at all.
 const MAX_TAUT_ITERATIONS: i32 = 500;
 /// The smallest Ft/Fo at which a tendon of the taut optimum counts as off its bound.
@@ -38,10 +41,14 @@ pub struct Plan<const M: usize> {
     pub solve_seconds: f64,
     /// The largest (Ft/Fo)(σ/σ_nominal) at the optimum.
     pub complementarity: f64,
-    /// The slack rate σ (N/s) of each muscle at each collocation point.
-    pub slack_rate: Vec<[f64; M]>,
     /// IPOPT's `hessian_approximation`: exact, or limited-memory with a jerk cost.
     pub hessian: &'static str,
+    /// The mesh's node fractions of the duration.
+    pub mesh: Vec<f64>,
+    /// Each interval's local error estimate (`Transcription::interval_errors`).
+    pub interval_errors: Vec<f64>,
+    /// The open-loop replay of its excitations through the project's integrator.
+    pub replay: Check,
 }
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -50,6 +57,16 @@ pub enum PlanError {
     Invalid(#[from] InvalidValue),
     #[error("the start posture: {0}")]
     Start(OperatingPointError),
+    #[error("no movement found: the end posture cannot be held: {0}")]
+    End(OperatingPointError),
+    #[error(
+        "the optimum does not satisfy the dynamics: its excitations, replayed open loop, end \
+         {error_deg:.3}° off its end angle (more than {REPLAY_TOLERANCE_DEG}°); try more \
+         intervals"
+    )]
+    Inconsistent { error_deg: f64 },
+    #[error("the plan's replay failed: {0}")]
+    Replay(String),
     #[error("no movement found: IPOPT ended with {status} after {iterations} iterations{reason}")]
     NoSolution {
         status: &'static str,
@@ -92,19 +109,39 @@ impl<const N: usize, const M: usize> Nlp for Transcription<'_, N, M> {
     }
 }
 
-/// Plans `problem` for the parameters `p`, from `guess` (a plan on another mesh, for mesh
-/// refinement) or else from rest states along a minimum-jerk path.
+/// Plans `problem` for the parameters `p` on `mesh` (node fractions of the duration; the
+/// uniform mesh of `problem.intervals` if None), from `guess` (a plan on another mesh, for
+/// mesh refinement) or else from rest states along a minimum-jerk path.
 pub fn plan<const N: usize, const M: usize>(
     p: &Params<M>,
     problem: &Problem,
+    mesh: Option<&[f64]>,
     guess: Option<&Movement<M>>,
     print_level: i32,
 ) -> Result<Plan<M>, PlanError> {
     problem.validate()?;
     p.validate()?;
     let start = operating_point(p, problem.from).map_err(PlanError::Start)?;
-    let end = operating_point(p, problem.to);
-    let mut nlp = Transcription::<N, M>::new(p, *problem, state_vector(&start.state));
+    // No equilibrium at the end within the excitation limits: no movement can end there.
+    operating_point(p, problem.to).map_err(PlanError::End)?;
+    let mesh = mesh.map_or_else(|| mesh::uniform(problem.intervals), <[f64]>::to_vec);
+    if mesh.len() < 3
+        || mesh[0] != 0.0
+        || mesh[mesh.len() - 1] != 1.0
+        || mesh.windows(2).any(|w| w[1] <= w[0])
+    {
+        return Err(InvalidValue::new(
+            "mesh",
+            mesh.len() as f64,
+            "must run from 0 to 1 in at least 2 increasing intervals",
+        )
+        .into());
+    }
+    let problem = &Problem {
+        intervals: mesh.len() - 1,
+        ..*problem
+    };
+    let mut nlp = Transcription::<N, M>::with_mesh(p, *problem, state_vector(&start.state), &mesh);
     let w0 = initial_guess(&nlp, p, problem, guess);
     let guessed_cost = nlp.cost(&w0);
     if guessed_cost > 0.0 && guessed_cost.is_finite() {
@@ -165,13 +202,12 @@ pub fn plan<const N: usize, const M: usize>(
             Some(_) => {}
             None if solution.is_some() => {}
             None => {
-                let reason = match end {
-                    Err(e) => format!(", and the end posture cannot be held: {e}"),
-                    Ok(_) if matches!(slack.status, 0 | 1) => format!(
+                let reason = match slack.status {
+                    0 | 1 => format!(
                         ", but only with a taut tendon shortening at no change of force \
                          (complementarity unmet up to ρ = {MAX_COMPLEMENTARITY_WEIGHT:e})"
                     ),
-                    Ok(_) => String::new(),
+                    _ => String::new(),
                 };
                 return Err(PlanError::NoSolution {
                     status: status_name(slack.status),
@@ -189,12 +225,16 @@ pub fn plan<const N: usize, const M: usize>(
         excitation: vec![],
         state: vec![],
     };
-    let mut slack_rate = vec![];
     for point in 0..nlp.points() {
-        let (x, u, sigma) = nlp.unpack(w, point);
+        let (x, u, _) = nlp.unpack(w, point);
         movement.excitation.push(u.map(|u| u.clamp(0.0, 1.0)));
         movement.state.push(physical(p, &x));
-        slack_rate.push(sigma);
+    }
+    let replay = check::<N, M>(p, &movement).map_err(|e| PlanError::Replay(e.to_string()))?;
+    if replay.final_error_deg.abs() > REPLAY_TOLERANCE_DEG || !replay.final_error_deg.is_finite() {
+        return Err(PlanError::Inconsistent {
+            error_deg: replay.final_error_deg,
+        });
     }
     Ok(Plan {
         problem: *problem,
@@ -204,12 +244,14 @@ pub fn plan<const N: usize, const M: usize>(
         status: status_name(solution.status),
         solve_seconds,
         complementarity: residual,
+        interval_errors: nlp.interval_errors(w),
+        mesh,
         hessian: if nlp.has_hessian() {
             "exact"
         } else {
             "limited-memory"
         },
-        slack_rate,
+        replay,
     })
 }
 
@@ -222,7 +264,11 @@ fn initial_guess<const N: usize, const M: usize>(
     guess: Option<&Movement<M>>,
 ) -> Vec<f64> {
     let mut w = vec![0.0; nlp.variables()];
-    let duration = problem.duration.guess();
+    // A plan on another mesh brings its duration, within the bounds of a free one.
+    let duration = match (guess, problem.duration) {
+        (Some(m), Duration::Free { min, max, .. }) => m.span().1.clamp(min, max),
+        _ => problem.duration.guess(),
+    };
     nlp.pack_duration(&mut w, duration);
     let path = MinimumJerk {
         from: problem.from,
@@ -318,7 +364,7 @@ mod tests {
             intervals: 25,
             ..Problem::reach(0.0, -std::f64::consts::FRAC_PI_4, 0.5)
         };
-        let plan = plan::<8, 2>(p, &problem, None, 0).unwrap();
+        let plan = plan::<8, 2>(p, &problem, None, None, 0).unwrap();
         let replayed = replay::<8, 2>(p, &plan.movement, 1e-10).unwrap();
         let end = replayed.last().unwrap();
         // Open loop, the plan's own discretisation error is all that separates the two.
@@ -340,10 +386,10 @@ mod tests {
             intervals: 20,
             ..Problem::reach(0.0, -std::f64::consts::FRAC_PI_3, 0.5)
         };
-        let err = plan::<8, 2>(forearm(), &problem, None, 0).unwrap_err();
+        let err = plan::<8, 2>(forearm(), &problem, None, None, 0).unwrap_err();
         let message = err.to_string();
         assert!(
-            message.starts_with("no movement found: IPOPT ended with"),
+            message.starts_with("no movement found: the end posture cannot be held"),
             "{message}"
         );
         assert!(
@@ -358,14 +404,52 @@ mod tests {
             intervals: 20,
             ..Problem::reach(0.0, -std::f64::consts::FRAC_PI_4, 0.05)
         };
-        let err = plan::<8, 2>(forearm(), &problem, None, 0).unwrap_err();
+        let err = plan::<8, 2>(forearm(), &problem, None, None, 0).unwrap_err();
         assert!(matches!(err, PlanError::NoSolution { .. }), "{err}");
     }
 
     #[test]
     fn bad_problems_name_the_value() {
-        let problem = Problem::reach(0.0, -0.5, -1.0);
-        let err = plan::<8, 2>(forearm(), &problem, None, 0).unwrap_err();
-        assert_eq!(err.to_string(), "duration = -1: must be positive");
+        let message = |problem: Problem| {
+            plan::<8, 2>(forearm(), &problem, None, None, 0)
+                .unwrap_err()
+                .to_string()
+        };
+        let reach = Problem::reach(0.0, -0.5, 0.5);
+        assert_eq!(
+            message(Problem::reach(0.0, -0.5, -1.0)),
+            "duration = -1: must be positive"
+        );
+        let mut timed = reach;
+        timed.cost.final_time = 1.0;
+        assert!(message(timed).starts_with("final_time_weight = 1: prices a free duration"));
+        let mut free = reach;
+        free.cost.excitation = 0.0;
+        assert!(message(free).contains("the cost needs a positive weight"));
+        let uneven = plan::<8, 2>(forearm(), &reach, Some(&[0.0, 0.6, 0.5, 1.0]), None, 0);
+        assert!(
+            uneven
+                .unwrap_err()
+                .to_string()
+                .starts_with("mesh = 4: must run from 0 to 1")
+        );
+    }
+
+    /// Slack rates may not pump force into the neighbouring points (review of issue 17: with
+    /// complementarity point by point, elbow6's TRImed saw-toothed between 0 and 196 N and the
+    /// plan replayed 10° off).
+    #[test]
+    fn the_elbow6_reverse_with_slack_triceps_replays_open_loop() {
+        let p = crate::muscle_set::elbow6_set().params::<6>().unwrap();
+        let problem = Problem {
+            intervals: 25,
+            ..Problem::reach(-std::f64::consts::FRAC_PI_4, 0.0, 0.5)
+        };
+        let plan = plan::<20, 6>(&p, &problem, None, None, 0).unwrap();
+        assert!(
+            plan.replay.final_error_deg.abs() < 0.01,
+            "{:?}",
+            plan.replay
+        );
     }
 }

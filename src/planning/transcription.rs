@@ -11,6 +11,7 @@
 //! Variables, point by point: the state x/x_nominal, σ/σ_nominal and, at mesh nodes, the
 //! excitations u; the duration last when it is free.
 
+use super::mesh;
 use super::problem::{Duration, Problem, Scheme};
 use crate::control::linearize::{InputMatrix, StateMatrix, jacobians};
 use crate::formulation::{ForceVelocity, ForearmSystem, Formulation, Inputs};
@@ -27,6 +28,55 @@ pub const COMPLEMENTARITY_WEIGHT: f64 = 1000.0;
 /// The time over which a slack rate σ = Fo/τσ would build a tendon's full force: σ's nominal
 /// size is Fo/τσ.
 const SLACK_RATE_TIME: f64 = 0.01;
+
+/// The node fractions of a uniform mesh of `intervals`.
+pub fn uniform_mesh(intervals: usize) -> Vec<f64> {
+    (0..=intervals)
+        .map(|k| k as f64 / intervals as f64)
+        .collect()
+}
+
+/// The cubic Hermite interpolant through (xa, fa) and (xb, fb) over an interval of length h,
+/// and its derivative, at the fraction s.
+fn hermite<const N: usize>(
+    xa: &[f64; N],
+    xb: &[f64; N],
+    fa: &[f64; N],
+    fb: &[f64; N],
+    h: f64,
+    s: f64,
+) -> ([f64; N], [f64; N]) {
+    let (s2, s3) = (s * s, s * s * s);
+    let (h00, h10, h01, h11) = (
+        2.0 * s3 - 3.0 * s2 + 1.0,
+        s3 - 2.0 * s2 + s,
+        3.0 * s2 - 2.0 * s3,
+        s3 - s2,
+    );
+    let (d00, d10, d01, d11) = (
+        6.0 * s2 - 6.0 * s,
+        3.0 * s2 - 4.0 * s + 1.0,
+        6.0 * s - 6.0 * s2,
+        3.0 * s2 - 2.0 * s,
+    );
+    let x = std::array::from_fn(|j| h00 * xa[j] + h10 * h * fa[j] + h01 * xb[j] + h11 * h * fb[j]);
+    let dx = std::array::from_fn(|j| (d00 * xa[j] + d01 * xb[j]) / h + d10 * fa[j] + d11 * fb[j]);
+    (x, dx)
+}
+
+/// The quadratic from xa with slopes fa at the start and fb at the end of an interval of
+/// length h, and its derivative, at the fraction s.
+fn quadratic<const N: usize>(
+    xa: &[f64; N],
+    fa: &[f64; N],
+    fb: &[f64; N],
+    h: f64,
+    s: f64,
+) -> ([f64; N], [f64; N]) {
+    let x = std::array::from_fn(|j| xa[j] + h * (fa[j] * s + 0.5 * (fb[j] - fa[j]) * s * s));
+    let dx = std::array::from_fn(|j| fa[j] + (fb[j] - fa[j]) * s);
+    (x, dx)
+}
 
 /// One block of N equality constraints: Σ c·x_p + τ Σ d·f(x_p, u_p, σ_p) = 0, with τ the
 /// duration (`timed`) or 1.
@@ -49,6 +99,8 @@ pub struct Transcription<'a, const N: usize, const M: usize> {
     problem: Problem,
     start: [f64; N],
     points: usize,
+    /// Each collocation point's time as a fraction of the duration.
+    position: Vec<f64>,
     x_scale: [f64; N],
     sigma_scale: [f64; M],
     x_offset: Vec<usize>,
@@ -68,9 +120,20 @@ pub struct Transcription<'a, const N: usize, const M: usize> {
 }
 
 impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
-    /// The NLP from the rest state `start` at `problem.from`.
+    /// The NLP from the rest state `start` at `problem.from` on the uniform mesh of
+    /// `problem.intervals`.
     pub fn new(p: &'a Params<M>, problem: Problem, start: [f64; N]) -> Self {
-        let k = problem.intervals;
+        Self::with_mesh(p, problem, start, &mesh::uniform(problem.intervals))
+    }
+
+    /// The NLP on the mesh whose nodes lie at the fractions `mesh` of the duration (from 0 to
+    /// 1, increasing).
+    pub fn with_mesh(p: &'a Params<M>, problem: Problem, start: [f64; N], mesh: &[f64]) -> Self {
+        let k = mesh.len() - 1;
+        let problem = Problem {
+            intervals: k,
+            ..problem
+        };
         let hs = problem.scheme == Scheme::HermiteSimpson;
         let points = if hs { 2 * k + 1 } else { k + 1 };
         let x_scale = <ForceVelocity as Formulation<N, M>>::nominal(p);
@@ -89,49 +152,57 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
         }
         let duration_column = matches!(problem.duration, Duration::Free { .. }).then_some(cursor);
         let variables = cursor + usize::from(duration_column.is_some());
-        let kf = k as f64;
         let mut blocks = Vec::new();
         let mut quadrature = vec![0.0; points];
         for interval in 0..k {
+            let fraction = mesh[interval + 1] - mesh[interval];
             if hs {
                 let (a, m, b) = (2 * interval, 2 * interval + 1, 2 * interval + 2);
                 blocks.push(Block {
                     states: vec![(m, 1.0), (a, -0.5), (b, -0.5)],
-                    rates: vec![(a, -1.0 / (8.0 * kf)), (b, 1.0 / (8.0 * kf))],
+                    rates: vec![(a, -fraction / 8.0), (b, fraction / 8.0)],
                     timed: true,
                 });
                 blocks.push(Block {
                     states: vec![(b, 1.0), (a, -1.0)],
                     rates: vec![
-                        (a, -1.0 / (6.0 * kf)),
-                        (m, -4.0 / (6.0 * kf)),
-                        (b, -1.0 / (6.0 * kf)),
+                        (a, -fraction / 6.0),
+                        (m, -4.0 * fraction / 6.0),
+                        (b, -fraction / 6.0),
                     ],
                     timed: true,
                 });
                 for (point, w) in [(a, 1.0), (m, 4.0), (b, 1.0)] {
-                    quadrature[point] += w / (6.0 * kf);
+                    quadrature[point] += w * fraction / 6.0;
                 }
             } else {
                 let (a, b) = (interval, interval + 1);
                 blocks.push(Block {
                     states: vec![(b, 1.0), (a, -1.0)],
-                    rates: vec![(a, -0.5 / kf), (b, -0.5 / kf)],
+                    rates: vec![(a, -0.5 * fraction), (b, -0.5 * fraction)],
                     timed: true,
                 });
-                quadrature[a] += 0.5 / kf;
-                quadrature[b] += 0.5 / kf;
+                quadrature[a] += 0.5 * fraction;
+                quadrature[b] += 0.5 * fraction;
             }
         }
         // The end held at rest: f(x, u, σ) = 0, scaled like a defect over one interval.
         blocks.push(Block {
             states: vec![],
-            rates: vec![(points - 1, problem.duration.guess() / kf)],
+            rates: vec![(points - 1, problem.duration.guess() / k as f64)],
             timed: false,
         });
+        let position = (0..points)
+            .map(|point| match (hs, point % 2) {
+                (false, _) => mesh[point],
+                (true, 0) => mesh[point / 2],
+                (true, _) => 0.5 * (mesh[point / 2] + mesh[point / 2 + 1]),
+            })
+            .collect();
         let mut t = Self {
             p,
             problem,
+            position,
             start,
             points,
             x_scale,
@@ -197,8 +268,7 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
     /// The time of each collocation point at `w`.
     pub fn times(&self, w: &[f64]) -> Vec<f64> {
         let t = self.duration(w);
-        let last = (self.points - 1) as f64;
-        (0..self.points).map(|p| t * p as f64 / last).collect()
+        self.position.iter().map(|s| t * s).collect()
     }
 
     /// State, excitations and slack rates at `point`, in SI units.
@@ -462,7 +532,6 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
         let c = &self.problem.cost;
         let mut j = c.final_time * t;
         let mut previous_acceleration = None;
-        let spacing = t / (self.points - 1) as f64;
         for point in 0..self.points {
             let (x, u, _) = self.unpack(w, point);
             j += t * self.quadrature[point] * self.running(&x, &u);
@@ -470,7 +539,7 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
                 let acceleration = self.evaluate(w, point, false).rate[1];
                 if let Some(before) = previous_acceleration {
                     let d: f64 = acceleration - before;
-                    j += c.jerk * d * d / spacing;
+                    j += c.jerk * d * d / self.spacing(t, point);
                 }
                 previous_acceleration = Some(acceleration);
             }
@@ -478,10 +547,76 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
         j
     }
 
-    /// Σ (Ft/Fo)(σ/σ_nominal) at `point`.
+    /// The time from the point before `point` to it, for the duration `t`.
+    fn spacing(&self, t: f64, point: usize) -> f64 {
+        t * (self.position[point] - self.position[point - 1])
+    }
+
+    /// Σ (σ/σ_nominal) Σ (Ft/Fo) at `point`, the forces summed over it and its neighbours.
     fn complementarity(&self, w: &[f64], point: usize) -> f64 {
-        let (xo, so) = (self.x_offset[point], self.sigma_offset[point]);
-        (0..M).map(|i| w[xo + 2 + i] * w[so + i]).sum()
+        let so = self.sigma_offset[point];
+        (0..M)
+            .map(|i| {
+                w[so + i]
+                    * self
+                        .neighbours(point)
+                        .map(|q| w[self.x_offset[q] + 2 + i])
+                        .sum::<f64>()
+            })
+            .sum()
+    }
+
+    /// The point and its neighbours: a slack rate at a point must find no force there nor at
+    /// the points beside it. Complementarity at the point alone would let σ pump force into
+    /// the next point through the defects (a tendon saw-toothing between 0 at the nodes and
+    /// its load between them) at no penalty.
+    fn neighbours(&self, point: usize) -> std::ops::RangeInclusive<usize> {
+        point.saturating_sub(1)..=(point + 1).min(self.points - 1)
+    }
+
+    /// Each mesh interval's local error estimate: the largest residual ẋ − f of the
+    /// scheme's interpolant (Hermite–Simpson: the Hermite cubic of the interval's ends, which
+    /// passes through the midpoint; trapezoidal: the quadratic with the ends' slopes) between
+    /// its collocation points, times the interval's length, relative to each state's nominal
+    /// size.
+    pub fn interval_errors(&self, w: &[f64]) -> Vec<f64> {
+        let t = self.duration(w);
+        let hs = self.problem.scheme == Scheme::HermiteSimpson;
+        let step = if hs { 2 } else { 1 };
+        let fractions: &[f64] = if hs { &[0.25, 0.75] } else { &[0.5] };
+        (0..self.problem.intervals)
+            .map(|interval| {
+                let (a, b) = (step * interval, step * interval + step);
+                let h = t * (self.position[b] - self.position[a]);
+                let (xa, ua, sa) = self.unpack(w, a);
+                let (xb, ub, sb) = self.unpack(w, b);
+                let (fa, fb) = (self.rate(&xa, &ua, &sa), self.rate(&xb, &ub, &sb));
+                let sm = if hs { self.unpack(w, a + 1).2 } else { sa };
+                let mut largest = 0.0f64;
+                for &s in fractions {
+                    let (x, dx) = if hs {
+                        hermite(&xa, &xb, &fa, &fb, h, s)
+                    } else {
+                        quadratic(&xa, &fa, &fb, h, s)
+                    };
+                    let u = std::array::from_fn(|i| ua[i] + s * (ub[i] - ua[i]));
+                    let sigma = std::array::from_fn(|i| {
+                        if !hs {
+                            sa[i] + s * (sb[i] - sa[i])
+                        } else if s < 0.5 {
+                            sa[i] + 2.0 * s * (sm[i] - sa[i])
+                        } else {
+                            sm[i] + (2.0 * s - 1.0) * (sb[i] - sm[i])
+                        }
+                    });
+                    let f = self.rate(&x, &u, &sigma);
+                    for j in 0..N {
+                        largest = largest.max((dx[j] - f[j]).abs() * h / self.x_scale[j]);
+                    }
+                }
+                largest
+            })
+            .collect()
     }
 
     /// The smallest Ft/Fo over the muscles and points at `w`.
@@ -491,13 +626,16 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// The largest (Ft/Fo)(σ/σ_nominal) at `w`.
+    /// The largest (Ft/Fo)(σ/σ_nominal) at `w`, each point's slack rates against the forces
+    /// at it and at its neighbours.
     pub fn complementarity_residual(&self, w: &[f64]) -> f64 {
         let mut largest = 0.0f64;
         for point in 0..self.points {
-            let (xo, so) = (self.x_offset[point], self.sigma_offset[point]);
+            let so = self.sigma_offset[point];
             for i in 0..M {
-                largest = largest.max(w[xo + 2 + i] * w[so + i]);
+                for q in self.neighbours(point) {
+                    largest = largest.max(w[self.x_offset[q] + 2 + i] * w[so + i]);
+                }
             }
         }
         largest
@@ -525,9 +663,9 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
         }
         let mut jerk_total = 0.0;
         if c.jerk > 0.0 {
-            let spacing = t / (self.points - 1) as f64;
             let evals = self.evaluate_all(w, true);
             for point in 1..self.points {
+                let spacing = self.spacing(t, point);
                 let d = evals[point].rate[1] - evals[point - 1].rate[1];
                 jerk_total += c.jerk * d * d / spacing;
                 let k = 2.0 * c.jerk * d / spacing;
@@ -542,10 +680,13 @@ impl<'a, const N: usize, const M: usize> Transcription<'a, N, M> {
             *g *= self.cost_scale;
         }
         for point in 0..self.points {
-            let (xo, so) = (self.x_offset[point], self.sigma_offset[point]);
+            let so = self.sigma_offset[point];
             for i in 0..M {
-                grad[xo + 2 + i] += self.complementarity_weight * w[so + i];
-                grad[so + i] += self.complementarity_weight * w[xo + 2 + i];
+                for q in self.neighbours(point) {
+                    let force = self.x_offset[q] + 2 + i;
+                    grad[force] += self.complementarity_weight * w[so + i];
+                    grad[so + i] += self.complementarity_weight * w[force];
+                }
             }
         }
     }
@@ -704,11 +845,13 @@ impl<const N: usize, const M: usize> Transcription<'_, N, M> {
                 }
             }
             for i in 0..M {
-                lower(
-                    self.x_offset[point] + 2 + i,
-                    self.sigma_offset[point] + i,
-                    objective_factor * self.complementarity_weight,
-                );
+                for q in self.neighbours(point) {
+                    lower(
+                        self.x_offset[q] + 2 + i,
+                        self.sigma_offset[point] + i,
+                        objective_factor * self.complementarity_weight,
+                    );
+                }
             }
             if let Some(col) = self.duration_column {
                 let g = self.transposed_product(&x, u, &nu[point]);

@@ -8,15 +8,15 @@ use clap::Args;
 use forearm::movement::Movement;
 use forearm::muscle_set::{elbow6_set, forearm};
 use forearm::params::Params;
-use forearm::planning::replay::replay;
 use forearm::planning::solve::{Plan, plan};
-use forearm::planning::{Cost, Duration, Problem, Scheme};
+use forearm::planning::{Cost, Duration, Problem, Scheme, mesh};
 use serde_json::json;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct OptimizeArgs {
     /// Start angle θ0 in rad, at rest in its equilibrium.
     #[arg(long, allow_hyphen_values = true)]
@@ -56,7 +56,12 @@ pub struct OptimizeArgs {
     /// forearm or elbow6.
     #[arg(long, default_value = "forearm")]
     muscles: String,
-    /// Also solve on twice the mesh, from this solution, and report the cost's change.
+    /// Refine the mesh this many times, each time bisecting the intervals whose local error
+    /// estimate reaches a tenth of the largest, and solve again from the last solution.
+    #[arg(long, default_value_t = 0)]
+    adapt: usize,
+    /// Also solve on the (final) mesh doubled, from this solution, and report the cost's
+    /// change.
     #[arg(long)]
     refine: bool,
     /// Print IPOPT's iteration log.
@@ -84,11 +89,15 @@ pub fn plan_reach(out: &Path) -> Result<(), String> {
         jerk_weight: 0.0,
         time_weight: 0.0,
         muscles: "forearm".into(),
+        adapt: 0,
         refine: false,
         verbose: false,
         out: out.to_path_buf(),
     })
 }
+
+/// The share of the largest interval error from which `--adapt` bisects an interval.
+const ADAPT_FRACTION: f64 = 0.1;
 
 pub fn run(args: &OptimizeArgs) -> Result<(), String> {
     let scheme = Scheme::from_name(&args.scheme)
@@ -136,20 +145,24 @@ fn solve_and_write<const N: usize, const M: usize>(
     excitation_name: impl Fn(usize) -> String,
 ) -> Result<(), String> {
     let print_level = if args.verbose { 5 } else { 0 };
-    let solved = plan::<N, M>(p, problem, None, print_level).map_err(|e| e.to_string())?;
+    let solve = |mesh: Option<&[f64]>, guess: Option<&Movement<M>>| {
+        plan::<N, M>(p, problem, mesh, guess, print_level).map_err(|e| e.to_string())
+    };
+    let mut solved = solve(None, None)?;
+    let mut adapt_seconds = solved.solve_seconds;
+    for _ in 0..args.adapt {
+        let finer = mesh::refined(&solved.mesh, &solved.interval_errors, ADAPT_FRACTION);
+        solved = solve(Some(&finer), Some(&solved.movement))?;
+        adapt_seconds += solved.solve_seconds;
+    }
     let refined = if args.refine {
-        let finer = Problem {
-            intervals: 2 * problem.intervals,
-            ..*problem
-        };
-        Some(
-            plan::<N, M>(p, &finer, Some(&solved.movement), print_level)
-                .map_err(|e| e.to_string())?,
-        )
+        Some(solve(
+            Some(&mesh::doubled(&solved.mesh)),
+            Some(&solved.movement),
+        )?)
     } else {
         None
     };
-    let check = replay_check::<N, M>(p, &solved.movement)?;
     let names: [String; M] = std::array::from_fn(excitation_name);
     let mut csv = Vec::new();
     solved
@@ -160,7 +173,7 @@ fn solve_and_write<const N: usize, const M: usize>(
         fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
     fs::write(&args.out, csv).map_err(|e| format!("{}: {e}", args.out.display()))?;
-    let summary = summary(&solved, refined.as_ref(), &check, args);
+    let summary = summary(&solved, refined.as_ref(), args, adapt_seconds);
     let json_path = args.out.with_extension("json");
     fs::write(
         &json_path,
@@ -171,37 +184,11 @@ fn solve_and_write<const N: usize, const M: usize>(
     plot(&args.out)
 }
 
-/// The replay's final angle error and RMS angle difference, in degrees.
-struct Check {
-    final_error: f64,
-    rms: f64,
-    final_velocity: f64,
-}
-
-fn replay_check<const N: usize, const M: usize>(
-    p: &Params<M>,
-    m: &Movement<M>,
-) -> Result<Check, String> {
-    let states = replay::<N, M>(p, m, 1e-10).map_err(|e| format!("replay: {e}"))?;
-    let differences: Vec<f64> = states
-        .iter()
-        .zip(&m.state)
-        .map(|(r, s)| r.angle - s.angle)
-        .collect();
-    let rms = (differences.iter().map(|d| d * d).sum::<f64>() / differences.len() as f64).sqrt();
-    let last = states.last().expect("a movement has rows");
-    Ok(Check {
-        final_error: differences.last().expect("rows").to_degrees(),
-        rms: rms.to_degrees(),
-        final_velocity: last.velocity,
-    })
-}
-
 fn summary<const M: usize>(
     solved: &Plan<M>,
     refined: Option<&Plan<M>>,
-    check: &Check,
     args: &OptimizeArgs,
+    adapt_seconds: f64,
 ) -> serde_json::Value {
     let problem = &solved.problem;
     let (duration, free) = match problem.duration {
@@ -215,7 +202,7 @@ fn summary<const M: usize>(
             "to": problem.to,
             "duration": duration,
             "free_duration": free,
-            "intervals": problem.intervals,
+            "intervals": solved.mesh.len() - 1,
             "scheme": problem.scheme.name(),
             "tolerance": problem.tolerance,
             "cost": {
@@ -233,11 +220,17 @@ fn summary<const M: usize>(
         "objective": solved.objective,
         "iterations": solved.iterations,
         "solve_seconds": solved.solve_seconds,
+        "adapt": {
+            "passes": args.adapt,
+            "solve_seconds": adapt_seconds,
+            "smallest_interval": solved.mesh.windows(2).map(|w| (w[1] - w[0]) * duration).fold(f64::INFINITY, f64::min),
+            "largest_interval_error": solved.interval_errors.iter().fold(0.0f64, |m, &e| m.max(e)),
+        },
         "complementarity": solved.complementarity,
         "replay": {
-            "final_angle_error_deg": check.final_error,
-            "rms_angle_difference_deg": check.rms,
-            "final_velocity": check.final_velocity,
+            "final_angle_error_deg": solved.replay.final_error_deg,
+            "rms_angle_difference_deg": solved.replay.rms_deg,
+            "final_velocity": solved.replay.final_velocity,
         },
         "refined": refined.map(|r| json!({
             "intervals": r.problem.intervals,
