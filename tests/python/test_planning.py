@@ -6,13 +6,15 @@
   the planned end angle (measured: 1e-3° at 50 intervals, 1e-5° at 200);
 - an independent solve, CasADi's IPOPT on reference_model's equations (casadi_plan.py, exact
   AD Hessian, its own penalty and start), reaches the same cost within the issue's 1 % and the
-  same trajectory within 1° RMS (measured: 1e-5 relative and 1e-4° at 100 intervals);
+  same trajectory within 1° RMS (measured at 100 intervals: 1e-5 relative for the reach, 1.4e-3
+  for the reverse, whose slack phase the neighbour-coupled complementarity starts one point
+  later);
 - mesh refinement converges: the reach's cost changes by less than the issue's 0.1 % on
   doubling 400 intervals (measured 0.063 %; the convergence is about first order in h, set by
   the burst that brings the biceps back to its holding force at the end).
 
-The reverse (−π/4 → 0), where the biceps goes slack and taut again, converges slower: its
-400 → 800 change is 0.25 % (docs/planning.md); it is checked here for the first two.
+The reverse (−π/4 → 0), where the biceps goes slack and taut again, converges slower (0.81 %
+on doubling 200 intervals, docs/planning.md); it is checked here for the first two.
 """
 
 from __future__ import annotations

@@ -780,6 +780,7 @@ fn limit_section(report: &mut Report, core: &Core, fmu: &FmuSteps) {
 /// The peers beside forearm_plant.fmu driven the way they are (`free`: two doSteps, at the
 /// pulse's edges) and at 1 ms (`stepped`), both per 3 s of the active scenario.
 /// The movement planner against OpenSim Moco (issue 17), when the peers are installed.
+#[cfg(feature = "planning")]
 fn planning_section(report: &mut Report, install: bool) -> Result<(), String> {
     let Some(table) = peers::planning(install)? else {
         return Ok(());
@@ -932,6 +933,7 @@ pub fn run(options: &Options) -> Result<(), String> {
     // Reset and initialisation included, as the peers' times include their set-up.
     let free = sample(|| fmu_instance.run_free(&active)).median;
     let ratios = peers_section(&mut report, options.peers, free, fmu_run)?;
+    #[cfg(feature = "planning")]
     planning_section(&mut report, options.peers)?;
 
     report.heading("Targets (issue 8)");

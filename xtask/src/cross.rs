@@ -37,7 +37,8 @@ pub fn run() -> Result<(), String> {
         .iter()
         .filter(|t| ["x86_64-pc-windows-gnu", "aarch64-unknown-linux-gnu"].contains(&t.triple))
     {
-        tools.build(target, &["-p", "xtask"], "release")?;
+        // Without the planner: it links the build machine's IPOPT.
+        tools.build(target, &["-p", "xtask", "--no-default-features"], "release")?;
         let csv = out.join(format!("{}.csv", target.platform.fmi3));
         let mut command = runner(&tools, target)?;
         command

@@ -9,6 +9,7 @@ mod erratum;
 mod figures;
 mod fmu;
 mod master;
+#[cfg(feature = "planning")]
 mod optimize;
 mod peers;
 mod reproduction;
@@ -128,6 +129,7 @@ enum Task {
     Ssp,
     /// Plan a movement between rest postures by direct collocation (IPOPT): the plan file
     /// (CSV in the plant's names), a JSON summary with the open-loop replay check, and a plot.
+    #[cfg(feature = "planning")]
     Optimize(optimize::OptimizeArgs),
     /// A, B, C, the operating point and K of each strategy, as JSON.
     Linearization {
@@ -257,6 +259,7 @@ fn main() -> ExitCode {
             out,
         } => master::run(&strategy, duration, step, fmus.as_deref(), &out),
         Task::Ssp => ssp::write_all().map(|_| ()),
+        #[cfg(feature = "planning")]
         Task::Optimize(args) => optimize::run(&args),
         Task::Linearization { out } => control::linearization(&out),
         Task::DelayMargins {
@@ -374,12 +377,15 @@ fn demo_movement(plan: Option<&Path>, out_dir: &Path) -> Result<(), String> {
     let plan = match plan {
         // The controller opens it: a path that does not depend on its working directory.
         Some(plan) => std::path::absolute(plan).map_err(|e| format!("{}: {e}", plan.display()))?,
+        #[cfg(feature = "planning")]
         None => {
             let planned = std::path::absolute(out_dir.join("plan.csv"))
                 .map_err(|e| format!("{}: {e}", out_dir.display()))?;
             optimize::plan_reach(&planned)?;
             planned
         }
+        #[cfg(not(feature = "planning"))]
+        None => return Err("this xtask is built without the planner: give --plan FILE".into()),
     };
     let out_dir =
         std::path::absolute(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;

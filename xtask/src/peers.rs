@@ -164,6 +164,7 @@ fn peer(value: &Value) -> Result<Peer, String> {
 /// 0.5 s on 25 and 50 intervals at tolerance 1e-4, three alternating repeats
 /// (xtask/python/planning/compare_moco.py). Returns its Markdown report, or `Ok(None)`
 /// without an up-to-date target/bench-venv.
+#[cfg(feature = "planning")]
 pub fn planning(install: bool) -> Result<Option<String>, String> {
     let Some(python) = bench_env(install)? else {
         return Ok(None);
