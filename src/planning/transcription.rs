@@ -998,6 +998,24 @@ mod tests {
         (f(&plus) - f(&minus)) / (2.0 * step)
     }
 
+    /// ∂f/∂w_k by central differences, step `relative` times |w_k| (at least 1e-2).
+    fn central_column(
+        f: impl Fn(&[f64]) -> Vec<f64>,
+        w: &[f64],
+        k: usize,
+        relative: f64,
+    ) -> Vec<f64> {
+        let step = relative * w[k].abs().max(1e-2);
+        let (mut plus, mut minus) = (w.to_vec(), w.to_vec());
+        plus[k] += step;
+        minus[k] -= step;
+        let (fp, fm) = (f(&plus), f(&minus));
+        fp.iter()
+            .zip(&fm)
+            .map(|(a, b)| (a - b) / (2.0 * step))
+            .collect()
+    }
+
     fn cases() -> Vec<Problem> {
         let mut v = vec![];
         for scheme in [Scheme::Trapezoidal, Scheme::HermiteSimpson] {
@@ -1059,22 +1077,13 @@ mod tests {
             for ((&r, &c), v) in rows.iter().zip(columns).zip(&values) {
                 dense[r as usize * t.variables() + c as usize] += v;
             }
+            let constraints = |w: &[f64]| {
+                let mut g = vec![0.0; t.constraints()];
+                t.constraint_values(w, &mut g);
+                g
+            };
             for k in 0..t.variables() {
-                let column = |w: &[f64]| {
-                    let mut g = vec![0.0; t.constraints()];
-                    t.constraint_values(w, &mut g);
-                    g
-                };
-                let step = 1e-6 * w[k].abs().max(1e-2);
-                let (mut plus, mut minus) = (w.clone(), w.clone());
-                plus[k] += step;
-                minus[k] -= step;
-                let (gp, gm) = (column(&plus), column(&minus));
-                let numeric: Vec<f64> = gp
-                    .iter()
-                    .zip(&gm)
-                    .map(|(a, b)| (a - b) / (2.0 * step))
-                    .collect();
+                let numeric = central_column(constraints, &w, k, 1e-6);
                 let analytic: Vec<f64> = (0..t.constraints())
                     .map(|r| dense[r * t.variables() + k])
                     .collect();
@@ -1123,16 +1132,7 @@ mod tests {
                     }
                 }
                 for k in 0..n {
-                    let step = 1e-5 * w[k].abs().max(1e-2);
-                    let (mut plus, mut minus) = (w.clone(), w.clone());
-                    plus[k] += step;
-                    minus[k] -= step;
-                    let (gp, gm) = (lagrangian_gradient(&plus), lagrangian_gradient(&minus));
-                    let numeric: Vec<f64> = gp
-                        .iter()
-                        .zip(&gm)
-                        .map(|(a, b)| (a - b) / (2.0 * step))
-                        .collect();
+                    let numeric = central_column(&lagrangian_gradient, &w, k, 1e-5);
                     let analytic: Vec<f64> = (0..n).map(|r| dense[r * n + k]).collect();
                     assert_close(&analytic, &numeric, 1e-4, &format!("hessian column {k}"));
                 }
