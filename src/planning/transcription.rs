@@ -1132,7 +1132,7 @@ mod tests {
                     }
                 }
                 for k in 0..n {
-                    let numeric = central_column(&lagrangian_gradient, &w, k, 1e-5);
+                    let numeric = central_column(lagrangian_gradient, &w, k, 1e-5);
                     let analytic: Vec<f64> = (0..n).map(|r| dense[r * n + k]).collect();
                     assert_close(&analytic, &numeric, 1e-4, &format!("hessian column {k}"));
                 }
