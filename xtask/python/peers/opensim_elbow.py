@@ -105,10 +105,11 @@ def _muscle(name, spec, ground, forearm):
     return muscle
 
 
-def build():
-    """The model and its initial state: at rest, hanging, tendons at their slack length."""
+def limb(name, start_flexion=0.0):
+    """A model of the forearm on its elbow pin under gravity, at rest at the flexion
+    ``start_flexion`` (rad, −θ), without muscles: (model, ground, forearm)."""
     model = osim.Model()
-    model.setName("forearm_elbow")
+    model.setName(name)
     model.setGravity(osim.Vec3(0, -GRAVITY, 0))
     ground = model.getGround()
     arm = FOREARM_LENGTH - COM_FROM_DISTAL  # centre of mass from the elbow
@@ -127,9 +128,15 @@ def build():
     flexion.setName("flexion")
     flexion.setRangeMin(-math.pi)
     flexion.setRangeMax(math.pi)
-    flexion.setDefaultValue(-START_ANGLE)
+    flexion.setDefaultValue(start_flexion)
     flexion.setDefaultSpeedValue(0.0)
     model.addJoint(elbow)
+    return model, ground, forearm
+
+
+def build():
+    """The model and its initial state: at rest, hanging, tendons at their slack length."""
+    model, ground, forearm = limb("forearm_elbow", -START_ANGLE)
 
     muscles = {}
     for name, spec in MUSCLES.items():

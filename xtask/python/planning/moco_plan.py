@@ -157,26 +157,7 @@ def carry_project_muscle_constants(muscle, damping, tendon):
 
 def build_elbow(tendon, geometry="peer"):
     """The peer elbow with DGF muscles, no controller (Moco supplies the excitations)."""
-    model = osim.Model()
-    model.setName("forearm_elbow_dgf")
-    model.setGravity(osim.Vec3(0, -peer.GRAVITY, 0))
-    ground = model.getGround()
-    arm = peer.FOREARM_LENGTH - peer.COM_FROM_DISTAL
-    forearm = osim.Body(
-        "forearm",
-        peer.FOREARM_MASS,
-        osim.Vec3(arm, 0, 0),
-        osim.Inertia(1e-3, peer.FOREARM_INERTIA, peer.FOREARM_INERTIA),
-    )
-    model.addBody(forearm)
-    elbow = osim.PinJoint(
-        "elbow", ground, osim.Vec3(0), osim.Vec3(0), forearm, osim.Vec3(0), osim.Vec3(0)
-    )
-    flexion = elbow.updCoordinate()
-    flexion.setName("flexion")
-    flexion.setRangeMin(-math.pi)
-    flexion.setRangeMax(math.pi)
-    model.addJoint(elbow)
+    model, ground, forearm = peer.limb("forearm_elbow_dgf")
     for name, spec in peer.MUSCLES.items():
         model.addForce(project_muscle(name, spec, ground, forearm, tendon, geometry))
     passive = osim.ExpressionBasedCoordinateForce("flexion", peer.PASSIVE_MOMENT)
