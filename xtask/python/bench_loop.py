@@ -2,15 +2,18 @@
 
 Usage: bench_loop.py PLANT_FMU LQR_FMU REPEATS. Prints one JSON object:
 
-- run: demo.closed_loop (the main job's loop: unzip, instantiate, initialise, 3000 steps),
-  median/min/max over REPEATS runs of process CPU time;
-- setup: the same loop of one step (unzip, instantiate and initialise both FMUs, free them);
+- run: demo.closed_loop (the main job's loop: instantiate, initialise, 3000 steps),
+  median/min/max over REPEATS runs of process CPU time; both FMUs are unpacked once per
+  process (``unpacked.unpack``), before the timing;
+- unpack: unzipping both FMUs, which fmpy's own ``extract`` repeats at every call;
+- setup: the same loop of one step (instantiate and initialise both FMUs, free them);
 - calls: one run with every FMI call of the loop timed, seconds per call site in total.
 """
 
 import json
 import platform
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -18,6 +21,7 @@ import fmpy
 
 sys.path.insert(0, str(Path(__file__).parent))
 import demo  # noqa: E402
+import unpacked  # noqa: E402
 
 
 def spread(seconds: list[float]) -> dict[str, float]:
@@ -32,6 +36,13 @@ def timed(work, repeats: int) -> dict[str, float]:
         work()
         seconds.append(time.process_time() - start)
     return spread(seconds)
+
+
+def unzip_both(plant_path: str, lqr_path: str) -> None:
+    """What fmpy's ``extract`` costs at every instantiate: both FMUs unzipped (then removed)."""
+    with tempfile.TemporaryDirectory() as folder:
+        for k, path in enumerate((plant_path, lqr_path)):
+            fmpy.extract(path, unzipdir=f"{folder}/{k}")
 
 
 def one_step(plant_path: str, lqr_path: str) -> None:
@@ -86,10 +97,14 @@ def instrumented(plant_path: str, lqr_path: str) -> dict[str, float]:
 
 def main(plant_path: str, lqr_path: str, repeats: str) -> None:
     n = int(repeats)
+    unzip = timed(lambda: unzip_both(plant_path, lqr_path), n)
+    for path in (plant_path, lqr_path):
+        unpacked.unpack(path)
     result = {
         "python": f"Python {platform.python_version()}",
         "fmpy": f"fmpy {fmpy.__version__}",
         "run": timed(lambda: demo.closed_loop(plant_path, lqr_path, "full_state"), n),
+        "unpack": unzip,
         "setup": timed(lambda: one_step(plant_path, lqr_path), n),
         "calls": instrumented(plant_path, lqr_path),
     }

@@ -15,10 +15,10 @@ import csv
 import sys
 from pathlib import Path
 
-from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Slave
 
 from fmu_variables import Variables
+from unpacked import unpack
 
 #: The thesis's perturbation z0 on [θ, θ̇, Ft1, Ft2, l̇m1, l̇m2, a1, a2] (linsimulation.m).
 PERTURBATION = [0.2, 0.0, 30.0, 30.0, 0.0, 0.0, 0.2, 0.0]
@@ -48,11 +48,11 @@ RECORDED = (
 
 
 def instantiate(path: str, name: str) -> tuple[FMU3Slave, Variables]:
-    """An instance of the FMU at ``path`` and its variables."""
-    description = read_model_description(path)
+    """An instance of the FMU at ``path`` (unpacked once per process) and its variables."""
+    description, directory = unpack(path)
     fmu = FMU3Slave(
         guid=description.guid,
-        unzipDirectory=extract(path),
+        unzipDirectory=directory,
         modelIdentifier=description.coSimulation.modelIdentifier,
         instanceName=name,
     )

@@ -28,11 +28,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Slave
 
 from fmu_variables import Variables
+from unpacked import unpack
 
 STEP = 1e-3
 #: Duration of the minimum-jerk movement and of the hold after it, in s.
@@ -122,13 +122,13 @@ class Slave:
     ``errors``."""
 
     def __init__(self, path: str, name: str):
-        description = read_model_description(path)
+        description, directory = unpack(path)
         self.variables = Variables(description)
         self.fmi2 = description.fmiVersion == "2.0"
         kind = FMU2Slave if self.fmi2 else FMU3Slave
         self.fmu = kind(
             guid=description.guid,
-            unzipDirectory=extract(path),
+            unzipDirectory=directory,
             modelIdentifier=description.coSimulation.modelIdentifier,
             instanceName=name,
         )

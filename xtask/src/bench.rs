@@ -575,11 +575,15 @@ fn loop_section(report: &mut Report, imports: &Imports) -> Result<Loops, String>
     }
     let rust_steps = rust_run.median - rust_setup.median;
     let fmpy_steps = fmpy_run.median - fmpy_setup.median;
+    let unpack = json_sample(&fmpy["unpack"])?;
     report.line(format!(
         "\nSet-up: the in-process row designs the controller; the masters instantiate and \
-         initialise both FMUs (fmpy also unzips them). Where fmpy's {:.1} µs per step go \
+         initialise both FMUs. The main job's loop unpacks each FMU once per process \
+         (`xtask/python/unpacked.py`); fmpy's own `extract`, which it called at every \
+         instantiate before, costs {:.1} ms for the two. Where fmpy's {:.1} µs per step go \
          (one instrumented run, {} {}; the wrapper that times each call adds its own cost, so \
          the rows add up to more):\n",
+        unpack.median * 1e3,
         fmpy_steps / (n - 1.0) * 1e6,
         fmpy["python"].as_str().unwrap_or("python"),
         fmpy["fmpy"].as_str().unwrap_or("fmpy"),
