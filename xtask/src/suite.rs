@@ -136,13 +136,70 @@ fn fuzz(cargo: &str) -> Result<(), String> {
 }
 
 /// The project's Python virtual environment (`.venv`), created and brought up to
-/// `tests/python/requirements.txt` when needed. Returns its interpreter.
+/// `tests/python/requirements.txt` when needed, with the compiled master built into it
+/// ([`compiled_master`]). Returns its interpreter.
 pub fn python_env() -> Result<String, String> {
     let root = root();
     let requirements = root.join("tests/python/requirements.txt");
-    let python =
-        venv(&root.join(".venv"), &requirements, true, false)?.expect("installed when asked to");
+    let venv_dir = root.join(".venv");
+    let python = venv(&venv_dir, &requirements, true, false)?.expect("installed when asked to");
+    compiled_master(&venv_dir)?;
     Ok(path_string(&python))
+}
+
+/// The crate of the Python module `forearm_master`, the studies' compiled master.
+const COMPILED_MASTER: &str = "xtask/pymaster";
+
+/// Builds `forearm_master` (xtask/pymaster) into `venv` with its maturin (from the
+/// requirements), `maturin develop --release`, unless the venv's stamp holds the fingerprint
+/// of the crate's files and the lock file as they are: a cheap check, and a rebuild whenever
+/// the crate or its dependencies change. Maturin's output goes to standard error.
+fn compiled_master(venv: &Path) -> Result<(), String> {
+    let root = root();
+    let stamp = venv.join("forearm_master.installed");
+    let fingerprint = fingerprint(&root.join(COMPILED_MASTER), &root.join("Cargo.lock"))?;
+    if fs::read_to_string(&stamp).ok().as_deref() == Some(fingerprint.as_str()) {
+        return Ok(());
+    }
+    let manifest = root.join(COMPILED_MASTER).join("Cargo.toml");
+    run_command(
+        Command::new(venv.join("bin/maturin"))
+            .args(["develop", "--release", "--manifest-path"])
+            .arg(&manifest)
+            .env("VIRTUAL_ENV", venv),
+        true,
+    )?;
+    fs::write(&stamp, fingerprint).map_err(|e| format!("{}: {e}", stamp.display()))
+}
+
+/// A hash of the files under `dir` (paths and contents, in path order) and of `lock`, as
+/// hex. std's SipHash with its fixed keys: stable for one toolchain, and a stamp it does not
+/// match only costs a rebuild.
+fn fingerprint(dir: &Path, lock: &Path) -> Result<String, String> {
+    use std::hash::{DefaultHasher, Hash, Hasher};
+    let mut files = vec![lock.to_path_buf()];
+    let mut folders = vec![dir.to_path_buf()];
+    while let Some(folder) = folders.pop() {
+        for entry in fs::read_dir(&folder).map_err(|e| format!("{}: {e}", folder.display()))? {
+            let path = entry
+                .map_err(|e| format!("{}: {e}", folder.display()))?
+                .path();
+            if path.is_dir() {
+                folders.push(path);
+            } else {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    let mut hasher = DefaultHasher::new();
+    for file in &files {
+        file.hash(&mut hasher);
+        fs::read(file)
+            .map_err(|e| format!("{}: {e}", file.display()))?
+            .hash(&mut hasher);
+    }
+    Ok(format!("{:016x}\n", hasher.finish()))
 }
 
 /// The interpreter of the virtual environment `venv`, brought up to `requirements` once (a

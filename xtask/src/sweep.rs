@@ -1,6 +1,7 @@
 //! `cargo xtask sweep`: a parameter study of the packaged FMUs on Dask, described by a study
 //! file (`xtask/studies/*.toml`, format in docs/sweeps.md), run by the Python package
-//! `xtask/python/forearm_sweep` in the project's virtual environment.
+//! `xtask/python/forearm_sweep` in the project's virtual environment, by default through the
+//! compiled master `forearm_master` (xtask/pymaster), which [`suite::python_env`] builds into it.
 
 use crate::{fmu, root, suite};
 use clap::Args;
@@ -27,6 +28,10 @@ pub struct Sweep {
     /// Write the study's plot here (default OUT/NAME.png).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// What runs the FMUs: the compiled master (the Rust module forearm_master) or fmpy, the
+    /// reference; both give the same results bit for bit.
+    #[arg(long, value_parser = ["compiled", "fmpy"], default_value = "compiled")]
+    master: String,
 }
 
 /// Packages the FMUs, brings up the virtual environment and runs the study.
@@ -46,7 +51,8 @@ pub fn run(args: &Sweep) -> Result<(), String> {
         .arg("--plant")
         .arg(plant)
         .arg("--lqr")
-        .arg(lqr);
+        .arg(lqr)
+        .args(["--master", &args.master]);
     let options: [(&str, Option<OsString>); 4] = [
         ("--scheduler", args.scheduler.clone().map(Into::into)),
         ("--workers", args.workers.map(|n| n.to_string().into())),

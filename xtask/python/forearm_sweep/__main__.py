@@ -20,7 +20,7 @@ from pathlib import Path
 import pyarrow.parquet as pq
 from fmpy import read_model_description
 
-from . import plots, runner, study
+from . import plots, runner, study, worker
 
 
 def _descriptions(fmus: dict[str, Path]) -> dict:
@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     where.add_argument("--serial", action="store_true", help="run in this process, without Dask")
     parser.add_argument("--retry-failed", action="store_true", help="run failed runs again")
     parser.add_argument("--chunk", type=int, help="runs per Dask task (default: automatic)")
+    parser.add_argument("--master", choices=worker.MASTERS, default=worker.MASTERS[0],
+                        help="compiled: the Rust master forearm_master (default); fmpy: the reference")
     parser.add_argument("--plot", type=Path, help="write the study's plot here (default OUT/NAME.png)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
@@ -65,13 +67,16 @@ def main(argv: list[str] | None = None) -> int:
     try:
         descriptions = _descriptions(fmus)
         spec = study.load(args.study, descriptions)
-    except (OSError, study.StudyError) as error:
+        if args.master == "compiled":
+            worker.compiled_master()
+    except (OSError, ImportError, study.StudyError) as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     if args.plot and not spec.plot:
         parser.error(f"{args.study} names no plot (results.plot)")
     out = args.out or Path("out/sweeps") / spec.name
-    options = dict(progress=not args.no_progress, retry_failed=args.retry_failed, chunk_size=args.chunk)
+    options = dict(progress=not args.no_progress, retry_failed=args.retry_failed, chunk_size=args.chunk,
+                   master=args.master)
     try:
         if args.serial:
             summary = runner.run_study(spec, fmus, out, **options)

@@ -32,6 +32,10 @@ from . import sampling, worker
 from .results import Store
 from .study import Study, StudyError
 
+#: The most runs in one Dask task by default. A task costs Dask about 5 ms of the client's
+#: (and scheduler's) processor time and 4 ms of the worker's, measured here: at 300 runs/s,
+#: 16 runs a task would spend 8 % of two cores on it, 64 runs 2 %.
+CHUNK_RUNS = 64
 #: Seconds to wait for a first worker (one just started, or a cluster scaling up).
 WORKER_TIMEOUT = 60
 PACKAGE = Path(__file__).resolve().parent
@@ -81,14 +85,14 @@ def _code_archive(directory: str) -> str:
 
 
 @contextmanager
-def _installed(client, fmus: dict[str, bytes]):
+def _installed(client, fmus: dict[str, bytes], master: str = worker.MASTERS[0]):
     """Installs the code and the FMUs on every worker of ``client``'s cluster; yields the
     plugin's name, unique to this study so that studies at once on one cluster keep theirs."""
     name = f"forearm-sweep-{uuid.uuid4().hex}"
     if not isinstance(client.cluster, LocalCluster):  # whose workers have this process's sys.path
         with tempfile.TemporaryDirectory() as directory:
             client.upload_file(_code_archive(directory))
-    client.register_plugin(worker.FmuPlugin(fmus), name=name)
+    client.register_plugin(worker.FmuPlugin(fmus, master), name=name)
     try:
         yield name
     finally:
@@ -118,10 +122,11 @@ def run_study(
     progress: bool = False,
     retry_failed: bool = False,
     chunk_size: int | None = None,
+    master: str = worker.MASTERS[0],
 ) -> Summary:
     """Runs the runs of ``study`` that ``out`` does not hold yet: on ``client``'s cluster,
-    or serially here if it is None. ``chunk_size`` runs go in one task (default: enough
-    chunks for 4 a thread, at most 16 runs each)."""
+    or serially here if it is None, through ``master`` (worker.MASTERS). ``chunk_size`` runs
+    go in one task (default: enough chunks for 4 a thread, at most CHUNK_RUNS runs each)."""
     runs = sampling.runs(study)
     ids = [r.id for r in runs]
     repeated = len(ids) - len(set(ids))
@@ -150,7 +155,7 @@ def run_study(
     start = time.perf_counter()
     try:
         if client is None:
-            pool = worker.FmuPool(fmus)
+            pool = worker.FmuPool(fmus, master)
             try:
                 for run in todo:
                     record([pool.run(plan, run, "serial")])
@@ -158,7 +163,7 @@ def run_study(
             finally:
                 pool.close()
         else:
-            pools = _on_cluster(client, fmus, plan, todo, chunk_size, record)
+            pools = _on_cluster(client, fmus, plan, todo, chunk_size, record, master)
     finally:
         bar.close()
         seconds = time.perf_counter() - start
@@ -166,15 +171,15 @@ def run_study(
     return Summary(len(runs), len(runs) - len(todo), len(todo), failed, seconds, results, pools)
 
 
-def _on_cluster(client, fmus, plan, todo, chunk_size, record) -> dict:
+def _on_cluster(client, fmus, plan, todo, chunk_size, record, master) -> dict:
     try:
         client.wait_for_workers(1, timeout=WORKER_TIMEOUT)
     except TimeoutError:
         raise StudyError(f"no worker joined the Dask cluster at {client.scheduler.address} in {WORKER_TIMEOUT} s") from None
     threads = sum(client.nthreads().values())
-    size = chunk_size or max(1, min(16, math.ceil(len(todo) / (4 * threads))))
+    size = chunk_size or max(1, min(CHUNK_RUNS, math.ceil(len(todo) / (4 * threads))))
     chunks = iter(_chunks(todo, size))
-    with _installed(client, fmus) as plugin:
+    with _installed(client, fmus, master) as plugin:
         pending = as_completed()
         sent = {}
 

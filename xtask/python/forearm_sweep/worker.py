@@ -1,5 +1,12 @@
 """What runs on a worker: the FMUs unpacked and instantiated once, reset between runs.
 
+Two masters run the FMUs: "compiled" (the default), the Rust extension module
+``forearm_master`` (xtask/pymaster), which loads each FMU's library once per process and
+runs a whole closed loop or single-FMU run in one call with the GIL released; and "fmpy",
+fmpy's FMU3Slave stepped from Python (``demo.couple``), the reference. They make the same
+FMI calls with the same values, so a run's row is the same bit for bit under either
+(tests/python/test_compiled_master.py).
+
 ``FmuPool`` holds the bytes of the study's .fmu files (sent with the plugin, so that a
 remote worker needs no shared file system), unpacks each the first time a run needs it and
 keeps the instances that runs give back: a run takes a free instance or makes one, and
@@ -36,6 +43,8 @@ from . import metrics
 
 #: fmi3Status values.
 WARNING, DISCARD = 1, 2
+#: The masters a pool runs the FMUs with (the first is the default).
+MASTERS = ("compiled", "fmpy")
 
 
 class Slave:
@@ -57,6 +66,9 @@ class Slave:
     def _log(self, environment, status, category, message) -> None:
         self.messages.append((status, message.decode(errors="replace")))
 
+    def clear_messages(self) -> None:
+        self.messages.clear()
+
     def set(self, vr: int, value, parameter: dict) -> None:
         """Sets ``value`` through the setter of the parameter's type (an Enumeration's by
         item name)."""
@@ -70,9 +82,46 @@ class Slave:
             self.fmu.setFloat64([vr], [value])
 
 
+class CompiledSlave(Slave):
+    """An instance of the compiled master: ``fmu`` is a ``forearm_master.Instance``, whose
+    calls have fmpy's names, and which keeps the messages the FMU logged itself."""
+
+    def __init__(self, role: str, description, loaded):
+        self.role = role
+        self.variables = Variables(description)
+        self.fmu = loaded.instantiate(role)
+
+    @property
+    def messages(self) -> list[tuple[int, str]]:
+        return self.fmu.messages
+
+    def clear_messages(self) -> None:
+        self.fmu.clear_messages()
+
+
+def compiled_master():
+    """The module ``forearm_master``, or an ImportError that says how to get it."""
+    try:
+        import forearm_master
+    except ImportError as error:
+        raise ImportError(
+            f"the compiled master (module forearm_master) is not installed here ({error}): "
+            "`cargo xtask sweep` builds it into .venv (maturin develop --release -m xtask/pymaster/Cargo.toml); "
+            "or run with --master fmpy"
+        ) from None
+    return forearm_master
+
+
 class FmuPool:
-    def __init__(self, fmus: dict[str, bytes]):
+    def __init__(self, fmus: dict[str, bytes], master: str = MASTERS[0]):
+        if master not in MASTERS:
+            raise ValueError(f"master {master!r}: one of {', '.join(MASTERS)}")
         self.fmus = fmus
+        self.master = master
+        #: forearm_master itself for the compiled master (None for fmpy), and each role's
+        #: FMU loaded in it (unpacked, its library open) once for the pool.
+        self.compiled = compiled_master() if master == "compiled" else None
+        self.loaded: dict = {}
         self.directory: str | None = None
         self.descriptions: dict = {}
         self.free: dict[str, list[Slave]] = {role: [] for role in fmus}
@@ -90,12 +139,16 @@ class FmuPool:
                 unpacked = os.path.join(self.directory, role)
                 zipfile.ZipFile(io.BytesIO(self.fmus[role])).extractall(unpacked)
                 self.descriptions[role] = (read_model_description(unpacked), unpacked)
+                if self.compiled is not None:
+                    self.loaded[role] = self.compiled.Fmu(unpacked)
             self.instantiations[role] += 1
             description, unpacked = self.descriptions[role]
+        if self.compiled is not None:
+            return CompiledSlave(role, description, self.loaded[role])
         return Slave(role, description, unpacked)
 
     def release(self, slave: Slave) -> None:
-        slave.messages.clear()
+        slave.clear_messages()
         try:
             slave.fmu.reset()
         except Exception:
@@ -117,6 +170,7 @@ class FmuPool:
                 for slave in slaves:
                     self._free_instance(slave)
                 slaves.clear()
+            self.loaded.clear()
             if self.directory is not None:
                 shutil.rmtree(self.directory, ignore_errors=True)
                 self.directory = None
@@ -138,7 +192,7 @@ class FmuPool:
                 parameter = plan["parameters"][name]
                 for role, vr in parameter["targets"].items():
                     slaves[role].set(vr, value, parameter)
-            row.update(_simulate(plan, slaves))
+            row.update(_simulate(plan, slaves, self.compiled))
             row.update(status="ok", message="")
         except Exception as error:
             reasons = [m for s in slaves.values() for status, m in s.messages if status >= DISCARD]
@@ -154,29 +208,36 @@ class FmuPool:
         return row
 
 
-def _simulate(plan: dict, slaves: dict[str, Slave]) -> dict:
-    """Runs the loop or the FMU; returns the output and metric columns."""
+def _simulate(plan: dict, slaves: dict[str, Slave], compiled=None) -> dict:
+    """Runs the loop or the FMU, through ``compiled`` (forearm_master) or else fmpy; returns
+    the output and metric columns."""
     duration, step = plan["duration"], plan["step"]
     target = None
     if plan["kind"] == "loop":
         plant, lqr = slaves["plant"], slaves["lqr"]
-        columns = demo.couple(
-            plant.fmu, lqr.fmu, plant.variables, lqr.variables,
-            duration, step, plan["perturbation"], metrics.RECORDED,
-        )
+        if compiled is not None:
+            columns = compiled_couple(compiled, plant, lqr, duration, step, plan["perturbation"], metrics.RECORDED)
+        else:
+            columns = demo.couple(
+                plant.fmu, lqr.fmu, plant.variables, lqr.variables,
+                duration, step, plan["perturbation"], metrics.RECORDED,
+            )
         (target,) = lqr.fmu.getFloat64(lqr.variables.vrs(demo.OPERATING_POINT[:1]))
     else:
         slave = slaves[plan["roles"][0]]
         fmu = slave.fmu
-        fmu.enterInitializationMode(startTime=0.0, stopTime=duration if duration > 0 else None)
-        fmu.exitInitializationMode()
         record = bool(plan["metrics"])  # the plant's strains, for peak_tendon_strain
         vrs = slave.variables.vrs(metrics.RECORDED) if record else []
-        rows = [fmu.getFloat64(vrs)] if record else []
-        for k in range(round(duration / step)):
-            fmu.doStep(k * step, step)
-            if record:
-                rows.append(fmu.getFloat64(vrs))
+        if compiled is not None:
+            rows = compiled.run(fmu, recorded=vrs, duration=duration, step=step)
+        else:
+            fmu.enterInitializationMode(startTime=0.0, stopTime=duration if duration > 0 else None)
+            fmu.exitInitializationMode()
+            rows = [fmu.getFloat64(vrs)] if record else []
+            for k in range(round(duration / step)):
+                fmu.doStep(k * step, step)
+                if record:
+                    rows.append(fmu.getFloat64(vrs))
         columns = dict(zip(metrics.RECORDED, np.array(rows).T)) if record else {}
     trajectory = {name: np.asarray(values) for name, values in columns.items()}
     values = metrics.evaluate(plan["metrics"], trajectory, target, plan["settling_band"])
@@ -185,15 +246,34 @@ def _simulate(plan: dict, slaves: dict[str, Slave]) -> dict:
     return values
 
 
-class FmuPlugin(WorkerPlugin):
-    """Installs an FmuPool of the study's FMUs on every worker."""
+def compiled_couple(compiled, plant: Slave, lqr: Slave, duration, step, perturbation, recorded) -> dict:
+    """``demo.couple`` through the compiled master: the same calls on the same variables, in
+    one call of ``forearm_master.closed_loop``; the same columns, as numpy arrays."""
+    pv, lv = plant.variables, lqr.variables
+    (initialization,) = pv.vrs(["initialization"])
+    rows = compiled.closed_loop(
+        plant.fmu, lqr.fmu,
+        duration=duration, step=step, perturbation=list(perturbation),
+        operating_point=lv.vrs(demo.OPERATING_POINT),
+        initialization=(initialization, pv.item("initialization", "explicit")),
+        initial=pv.vrs(demo.INITIAL),
+        plant_outputs=pv.vrs(demo.SIGNALS), controller_inputs=lv.vrs(demo.SIGNALS),
+        controller_outputs=lv.vrs(demo.EXCITATIONS), plant_inputs=pv.vrs(demo.EXCITATIONS),
+        recorded=pv.vrs(recorded),
+    )
+    return dict(zip(["time", *recorded, *demo.EXCITATIONS], rows.T))
 
-    def __init__(self, fmus: dict[str, bytes]):
+
+class FmuPlugin(WorkerPlugin):
+    """Installs an FmuPool of the study's FMUs, run by ``master``, on every worker."""
+
+    def __init__(self, fmus: dict[str, bytes], master: str = MASTERS[0]):
         self.fmus = fmus
+        self.master = master
         self.pool: FmuPool | None = None
 
     def setup(self, worker) -> None:
-        self.pool = FmuPool(self.fmus)
+        self.pool = FmuPool(self.fmus, self.master)
 
     def teardown(self, worker) -> None:
         if self.pool is not None:
