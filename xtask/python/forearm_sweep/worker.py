@@ -138,9 +138,10 @@ class FmuPool:
                     self.directory = tempfile.mkdtemp(prefix="forearm-sweep-")
                 unpacked = os.path.join(self.directory, role)
                 zipfile.ZipFile(io.BytesIO(self.fmus[role])).extractall(unpacked)
-                self.descriptions[role] = (read_model_description(unpacked), unpacked)
+                description = read_model_description(unpacked)
                 if self.compiled is not None:
                     self.loaded[role] = self.compiled.Fmu(unpacked)
+                self.descriptions[role] = (description, unpacked)
             self.instantiations[role] += 1
             description, unpacked = self.descriptions[role]
         if self.compiled is not None:
