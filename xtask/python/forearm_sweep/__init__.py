@@ -17,6 +17,7 @@ reports (final values of outputs, and the loop's metrics). Modules:
 - ``__main__``: the command line (``python -m forearm_sweep``, ``cargo xtask sweep``).
 
 Workers import ``worker``, ``metrics``, ``demo`` (the fmpy master of the closed loop) and
-``fmu_variables``, and need fmpy, numpy and distributed installed; the runner ships the code
-and the FMUs to a remote cluster itself.
+``fmu_variables``, and need fmpy, numpy and distributed installed, and the compiled master
+``forearm_master`` (xtask/pymaster) unless the study runs with ``--master fmpy``; the runner
+ships the code and the FMUs to a remote cluster itself.
 """

@@ -186,7 +186,7 @@ def _on_cluster(client, fmus, plan, todo, chunk_size, record, master) -> dict:
         def submit() -> None:
             chunk = next(chunks, None)
             if chunk is not None:
-                future = client.submit(worker.run_chunk, plugin, plan, chunk, pure=False)
+                future = client.submit(worker.run_chunk, plugin, worker.Chunk(plan, chunk), pure=False)
                 sent[future.key] = chunk
                 pending.add(future)
 

@@ -30,6 +30,7 @@ import threading
 import time
 import zipfile
 from collections import Counter
+from dataclasses import dataclass
 
 import numpy as np
 from distributed import WorkerPlugin, get_worker
@@ -117,7 +118,6 @@ class FmuPool:
         if master not in MASTERS:
             raise ValueError(f"master {master!r}: one of {', '.join(MASTERS)}")
         self.fmus = fmus
-        self.master = master
         #: forearm_master itself for the compiled master (None for fmpy), and each role's
         #: FMU loaded in it (unpacked, its library open) once for the pool.
         self.compiled = compiled_master() if master == "compiled" else None
@@ -281,11 +281,21 @@ class FmuPlugin(WorkerPlugin):
             self.pool.close()
 
 
-def run_chunk(plugin: str, plan: dict, chunk: list[dict]) -> list[dict]:
+@dataclass(frozen=True)
+class Chunk:
+    """A task's runs and the plan they follow, in one object: Dask walks the lists and dicts
+    among a task's arguments for keys of other tasks, which cost the client about 30 ms a
+    64-run task, and passes other objects as they are."""
+
+    plan: dict
+    runs: list[dict]
+
+
+def run_chunk(plugin: str, chunk: Chunk) -> list[dict]:
     """The task: the runs of ``chunk`` on this worker's pool."""
     pool = get_worker().plugins[plugin].pool
     name = get_worker().address
-    return [pool.run(plan, run, name) for run in chunk]
+    return [pool.run(chunk.plan, run, name) for run in chunk.runs]
 
 
 def pool_stats(plugin: str, dask_worker) -> dict:
