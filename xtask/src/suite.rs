@@ -241,3 +241,29 @@ pub fn venv(
 fn path_string(path: &Path) -> String {
     path.to_string_lossy().into_owned()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::fingerprint;
+    use std::fs;
+
+    #[test]
+    fn the_fingerprint_changes_with_a_file_and_only_then() {
+        let dir = std::env::temp_dir().join(format!("xtask-fingerprint-{}", std::process::id()));
+        let nested = dir.join("crate/src");
+        fs::create_dir_all(&nested).unwrap();
+        let (lock, source) = (dir.join("Cargo.lock"), nested.join("lib.rs"));
+        fs::write(&lock, "lock").unwrap();
+        fs::write(&source, "fn a() {}").unwrap();
+        let first = fingerprint(&dir.join("crate"), &lock).unwrap();
+        assert_eq!(fingerprint(&dir.join("crate"), &lock).unwrap(), first);
+        fs::write(&source, "fn b() {}").unwrap();
+        let edited = fingerprint(&dir.join("crate"), &lock).unwrap();
+        fs::write(&lock, "lock 2").unwrap();
+        let locked = fingerprint(&dir.join("crate"), &lock).unwrap();
+        fs::write(nested.join("new.rs"), "").unwrap();
+        let added = fingerprint(&dir.join("crate"), &lock).unwrap();
+        fs::remove_dir_all(&dir).unwrap();
+        assert!(first != edited && edited != locked && locked != added);
+    }
+}
