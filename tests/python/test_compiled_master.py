@@ -265,11 +265,13 @@ def test_the_gil_is_released_while_a_loop_runs(fmus):
     other.start()
     try:
         start = time.perf_counter()
-        worker.compiled_couple(forearm_master, plant, lqr, 20.0, demo.STEP, demo.PERTURBATION, demo.RECORDED)
+        worker.compiled_couple(forearm_master, plant, lqr, 60.0, demo.STEP, demo.PERTURBATION, demo.RECORDED)
         end = time.perf_counter()
     finally:
         stop.set()
         other.join()
         compiled.close()
-    # With the GIL held for the whole call the other thread could not have run inside it.
-    assert any(start < t < end for t in ticks)
+    # The call's Python (reading the value references, the columns) is at its ends; with the
+    # GIL held through the loop the other thread could not have run in the middle half of it.
+    quarter = (end - start) / 4
+    assert any(start + quarter < t < end - quarter for t in ticks)
