@@ -6,7 +6,7 @@
 //! clock's resolution not to matter; the fastest and slowest batch give its spread.
 
 use crate::master::{self, Imports};
-use crate::{peers, suite};
+use crate::{bench_study, peers, suite};
 use cpu_time::ThreadTime;
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::instance::InstanceCS;
@@ -53,7 +53,7 @@ pub struct Sample {
 }
 
 impl Sample {
-    fn scaled(self, factor: f64) -> Self {
+    pub(crate) fn scaled(self, factor: f64) -> Self {
         Self {
             median: self.median * factor,
             min: self.min * factor,
@@ -62,7 +62,7 @@ impl Sample {
     }
 
     /// `median (min–max)` in `unit` seconds (1e-3: ms), with `digits` decimals.
-    fn show(self, unit: f64, digits: usize) -> String {
+    pub(crate) fn show(self, unit: f64, digits: usize) -> String {
         let s = self.scaled(1.0 / unit);
         format!(
             "{:.digits$} ({:.digits$}–{:.digits$})",
@@ -108,25 +108,25 @@ pub fn cpu_seconds(work: impl FnMut()) -> f64 {
 
 /// The Markdown report, echoed to standard output line by line.
 #[derive(Default)]
-struct Report(String);
+pub(crate) struct Report(String);
 
 impl Report {
-    fn line(&mut self, text: impl AsRef<str>) {
+    pub(crate) fn line(&mut self, text: impl AsRef<str>) {
         println!("{}", text.as_ref());
         self.0.push_str(text.as_ref());
         self.0.push('\n');
     }
 
-    fn heading(&mut self, text: &str) {
+    pub(crate) fn heading(&mut self, text: &str) {
         self.line(format!("\n### {text}\n"));
     }
 
-    fn table(&mut self, header: &[&str]) {
+    pub(crate) fn table(&mut self, header: &[&str]) {
         self.line(format!("| {} |", header.join(" | ")));
         self.line(format!("|{}", "---|".repeat(header.len())));
     }
 
-    fn row(&mut self, cells: &[String]) {
+    pub(crate) fn row(&mut self, cells: &[String]) {
         self.line(format!("| {} |", cells.join(" | ")));
     }
 }
@@ -939,6 +939,10 @@ pub fn run(options: &Options) -> Result<(), String> {
     let ratios = peers_section(&mut report, options.peers, free, fmu_run)?;
     #[cfg(feature = "planning")]
     planning_section(&mut report, options.peers)?;
+    let study = bench_study::study_section(&mut report)?;
+
+    report.heading("Targets (issue 18)");
+    bench_study::targets(&mut report, &study);
 
     report.heading("Targets (issue 8)");
     let check = |met: bool| if met { "met" } else { "NOT met" };
