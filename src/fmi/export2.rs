@@ -304,7 +304,7 @@ pub fn get_integers<M: Model, S: Sink>(
     }
     for ((value, &item), &vr) in values.iter_mut().zip(&wide).zip(vrs) {
         let Ok(narrow) = fmi2Integer::try_from(item) else {
-            let name = M::description().variable(vr).map_or("?", |v| v.name);
+            let name = i.model().variable(vr).map_or("?", |v| v.name);
             return i.error(format!(
                 "fmi2GetInteger: {name} = {item} does not fit in an fmi2Integer"
             ));

@@ -22,7 +22,7 @@ pub mod set;
 pub mod store;
 pub mod units;
 
-use description::Description;
+use description::{Description, Variable};
 
 /// The plant's C entry points as its library exports them, for the unit tests of the two
 /// boundaries.
@@ -72,6 +72,12 @@ pub trait Model: Clone + 'static {
 
     /// A model with every variable at its start value.
     fn new() -> Self;
+
+    /// The variable with value reference `vr`: every get and set looks up each of its
+    /// value references here. A model with a variable table answers from its index.
+    fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        Self::description().variable(vr)
+    }
 
     /// The value of a Float64 variable other than the independent one (time), which the
     /// instance answers itself.

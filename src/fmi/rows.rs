@@ -324,6 +324,13 @@ impl Table {
             .expect("the layer checked the value reference")
     }
 
+    /// The variable with value reference `vr`, by the index (the model description's
+    /// search goes through the variables one by one).
+    #[inline]
+    pub fn variable(&'static self, vr: u32) -> Option<&'static Variable> {
+        self.position(vr).map(|k| &self.rows[k].variable)
+    }
+
     /// The source of the variable `vr`.
     pub fn source(&self, vr: u32) -> Option<Source> {
         self.position(vr).map(|k| self.rows[k].source)

@@ -54,6 +54,12 @@ impl Store {
         }
     }
 
+    /// The table the values are of.
+    #[inline]
+    pub fn table(&self) -> &'static Table {
+        self.table
+    }
+
     /// The text of a stored String variable.
     pub fn text(&self, stored: Stored) -> &str {
         self.text_at(self.table.slot(stored))

@@ -56,7 +56,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         vr: u32,
         access: Access,
     ) -> Result<&'static Variable, Status> {
-        let Some(v) = M::description().variable(vr) else {
+        let Some(v) = self.model.variable(vr) else {
             return Err(self.error(format!("{function}: no variable has value reference {vr}")));
         };
         if Access::of(&v.kind) != access {
@@ -129,7 +129,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if self.state != State::InitializationMode {
             return Ok(());
         }
-        let variables = vrs.iter().filter_map(|&vr| M::description().variable(vr));
+        let model = &self.model;
+        let variables = vrs.iter().filter_map(|&vr| model.variable(vr));
         let initial_unknown = |v: &Variable| {
             matches!(
                 v.causality,
@@ -227,7 +228,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             }
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = M::description().variable(vr).expect("checked above");
+            let v = self.model.variable(vr).expect("checked above");
             let (min, max) = range(v);
             let clamped = value.clamp(min, max);
             if clamped != value {
@@ -337,7 +338,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model.set_boolean(vr, value);
-            if M::description().variable(vr).map(|v| v.causality) != Some(Causality::Input) {
+            if self.model.variable(vr).map(|v| v.causality) != Some(Causality::Input) {
                 self.initialized = false;
             }
         }

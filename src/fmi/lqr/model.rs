@@ -13,7 +13,7 @@ use crate::control::law::{Excitation, Law, Reference};
 use crate::control::lqr::{Design, Limits};
 use crate::control::predictor::Predictor;
 use crate::control::schedule::Schedule;
-use crate::fmi::description::Description;
+use crate::fmi::description::{Description, Variable};
 use crate::fmi::parameters;
 use crate::fmi::rows::{Control, ScheduleEntry, Source, Stored, Table};
 use crate::fmi::set::SetSpec;
@@ -336,8 +336,12 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
             .clone()
     }
 
+    fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        self.store.table().variable(vr)
+    }
+
     fn float64(&self, vr: u32) -> f64 {
-        let table = Self::table();
+        let table = self.store.table();
         let k = table.checked_position(vr);
         let row = &table.rows[k];
         match row.source {
@@ -352,12 +356,12 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
     }
 
     fn set_float64(&mut self, vr: u32, value: f64) {
-        let k = Self::table().checked_position(vr);
+        let k = self.store.table().checked_position(vr);
         self.store.set_at(k, value);
     }
 
     fn int64(&self, vr: u32) -> i64 {
-        let k = Self::table().checked_position(vr);
+        let k = self.store.table().checked_position(vr);
         self.store.at(k) as i64
     }
 
@@ -366,11 +370,11 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
     }
 
     fn string(&self, vr: u32) -> &str {
-        self.store.text_at(Self::table().checked_position(vr))
+        self.store.text_at(self.store.table().checked_position(vr))
     }
 
     fn set_string(&mut self, vr: u32, text: &str) {
-        let k = Self::table().checked_position(vr);
+        let k = self.store.table().checked_position(vr);
         self.store.set_text_at(k, text);
     }
 

@@ -2,7 +2,7 @@
 
 use crate::codec::{Reader, Writer};
 use crate::fmi::choice::Initialization;
-use crate::fmi::description::Description;
+use crate::fmi::description::{Description, Variable};
 use crate::fmi::parameters::{self, choice};
 use crate::fmi::rows::{MuscleQuantity, Physical, Source, Stored, Table};
 use crate::fmi::set::{SetSpec, SetTables};
@@ -283,8 +283,12 @@ impl<S: SetSpec, const M: usize, const N: usize, const NF: usize, const R: usize
         model
     }
 
+    fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        self.store.table().variable(vr)
+    }
+
     fn float64(&self, vr: u32) -> f64 {
-        let table = Self::table();
+        let table = self.store.table();
         let k = table.checked_position(vr);
         let row = &table.rows[k];
         match row.source {
@@ -296,12 +300,12 @@ impl<S: SetSpec, const M: usize, const N: usize, const NF: usize, const R: usize
     }
 
     fn set_float64(&mut self, vr: u32, value: f64) {
-        let k = Self::table().checked_position(vr);
+        let k = self.store.table().checked_position(vr);
         self.store.set_at(k, value);
     }
 
     fn int64(&self, vr: u32) -> i64 {
-        let k = Self::table().checked_position(vr);
+        let k = self.store.table().checked_position(vr);
         self.store.at(k) as i64
     }
 
