@@ -83,6 +83,15 @@ pub trait Model: Clone + 'static {
     /// instance answers itself.
     fn float64(&self, vr: u32) -> f64;
 
+    /// The values of the Float64 variables `vrs`, none of them the independent one, into
+    /// `values` (as many): one [`Model::float64`] each, unless the model shares the work
+    /// among them.
+    fn float64s(&self, vrs: &[u32], values: &mut [f64]) {
+        for (&vr, value) in vrs.iter().zip(values) {
+            *value = self.float64(vr);
+        }
+    }
+
     fn set_float64(&mut self, vr: u32, value: f64);
 
     /// The value of an Enumeration or Int64 variable.

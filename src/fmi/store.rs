@@ -90,11 +90,13 @@ impl Store {
     }
 
     /// The FMI value of a stored enumeration or Int64.
+    #[inline]
     pub fn choice(&self, stored: Stored) -> i64 {
         self.values[self.table.slot(stored)] as i64
     }
 
     /// The value of a stored Boolean.
+    #[inline]
     pub fn flag(&self, stored: Stored) -> bool {
         self.values[self.table.slot(stored)] != 0.0
     }
@@ -106,6 +108,7 @@ impl Store {
     }
 
     /// Sets the row at `position` (an enumeration takes its FMI value).
+    #[inline]
     pub fn set_at(&mut self, position: usize, value: f64) {
         self.values[position] = value;
     }

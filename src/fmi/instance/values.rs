@@ -165,12 +165,23 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
-        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            *value = match self.variable(f, vr, Access::Float) {
-                // The instance keeps the time (the experiment, the steps).
-                Ok(v) if v.causality == Causality::Independent => self.time,
-                Ok(_) => self.model.float64(vr),
+        let mut time = false;
+        for &vr in vrs {
+            match self.variable(f, vr, Access::Float) {
+                Ok(v) => time |= v.causality == Causality::Independent,
                 Err(status) => return status,
+            }
+        }
+        if !time {
+            self.model.float64s(vrs, values);
+            return Status::Ok;
+        }
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.model.variable(vr).expect("checked above");
+            *value = match v.causality {
+                // The instance keeps the time (the experiment, the steps).
+                Causality::Independent => self.time,
+                _ => self.model.float64(vr),
             };
         }
         Status::Ok

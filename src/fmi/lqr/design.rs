@@ -15,6 +15,7 @@ pub(super) fn strategy(values: &Store) -> Strategy {
     choice(values, Stored::Strategy)
 }
 
+#[inline]
 pub(super) fn limits(values: &Store) -> Limits {
     Limits {
         min: values.value(Stored::MinExcitation),
@@ -22,15 +23,18 @@ pub(super) fn limits(values: &Store) -> Limits {
     }
 }
 
+#[inline]
 pub(super) fn flag(values: &Store, c: Control) -> bool {
     values.flag(Stored::Control(c))
 }
 
+#[inline]
 pub(super) fn setting(values: &Store, c: Control) -> f64 {
     values.value(Stored::Control(c))
 }
 
 /// The integral weight when `values` ask for integral action.
+#[inline]
 pub(super) fn integral_weight(values: &Store) -> Option<f64> {
     flag(values, Control::IntegralAction).then(|| setting(values, Control::IntegralWeight))
 }

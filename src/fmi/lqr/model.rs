@@ -355,6 +355,18 @@ impl<S: SetSpec, const M: usize, const N: usize> Model for LqrModel<S, M, N> {
         }
     }
 
+    /// The excitations asked for together come from one evaluation of the law.
+    fn float64s(&self, vrs: &[u32], values: &mut [f64]) {
+        let table = self.store.table();
+        let mut excitation = None;
+        for (&vr, value) in vrs.iter().zip(values) {
+            *value = match table.rows[table.checked_position(vr)].source {
+                Source::Excitation(i) => excitation.get_or_insert_with(|| self.excitation())[i],
+                _ => self.float64(vr),
+            };
+        }
+    }
+
     fn set_float64(&mut self, vr: u32, value: f64) {
         let k = self.store.table().checked_position(vr);
         self.store.set_at(k, value);
