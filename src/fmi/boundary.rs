@@ -6,11 +6,13 @@
 use super::Model;
 use super::instance::{Instance, Interface, SavedState, Sink, State, Status, allowed};
 use std::any::TypeId;
+use std::cell::Cell;
 use std::collections::HashMap;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::hash::{BuildHasherDefault, Hasher};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// What an instance pointer (`fmi3Instance`, `fmi2Component`) points to: the instance and
 /// the FMU states it handed out.
@@ -24,8 +26,8 @@ pub struct Handle<M: Model, S: Sink> {
 /// foreign or other-version pointer is refused instead of followed.
 static LIVE: Mutex<Option<Registry>> = Mutex::new(None);
 
-/// Instance addresses to handle types. Every call looks its instance up here, so the keys are
-/// hashed by one multiplication: they are addresses of distinct boxes, not attacker-chosen
+/// Instance addresses to handle types. Every call looks its instance up here (unless
+/// [`FOUND`] has it), so the keys are hashed by one multiplication: they are addresses of distinct boxes, not attacker-chosen
 /// (SipHash, the default, cost more than a doStep's checks).
 type Registry = HashMap<usize, TypeId, BuildHasherDefault<AddressHasher>>;
 
@@ -53,6 +55,18 @@ impl Hasher for AddressHasher {
 
 fn live() -> std::sync::MutexGuard<'static, Option<Registry>> {
     LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// How many instances have been freed: an entry of [`FOUND`] made before a free may name the
+/// freed instance, and is looked up in [`LIVE`] again.
+static FREED: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The instance this thread last found in [`LIVE`]: its address, handle type and the
+    /// [`FREED`] count then. A master calls one instance several times in a row (a step's
+    /// gets, sets and doStep), and the repeats skip the lock and the hash. No destructor:
+    /// nothing to run at thread exit after the library is unloaded.
+    static FOUND: Cell<Option<(usize, TypeId, u64)>> = const { Cell::new(None) };
 }
 
 /// A C string without interior NULs.
@@ -138,10 +152,18 @@ pub unsafe fn instantiate<M: Model, S: Sink>(
 /// # Safety
 /// `instance` is null, or a pointer this library returned and has not freed.
 unsafe fn handle<'a, M: Model, S: Sink>(instance: *mut c_void) -> Option<&'a mut Handle<M, S>> {
-    let known = live()
-        .as_ref()
-        .and_then(|map| map.get(&(instance as usize)).copied())
-        == Some(TypeId::of::<Handle<M, S>>());
+    let entry = (
+        instance as usize,
+        TypeId::of::<Handle<M, S>>(),
+        FREED.load(Ordering::Acquire),
+    );
+    let known = FOUND.get() == Some(entry) || {
+        let live = live().as_ref().and_then(|map| map.get(&entry.0).copied()) == Some(entry.1);
+        if live {
+            FOUND.set(Some(entry));
+        }
+        live
+    };
     // SAFETY: a registered address of this type is a live Box<Handle<M, S>>.
     known.then(|| unsafe { &mut *instance.cast::<Handle<M, S>>() })
 }
@@ -159,6 +181,10 @@ pub unsafe fn free<M: Model, S: Sink>(instance: *mut c_void) {
             map.get(&(instance as usize)) == Some(&TypeId::of::<Handle<M, S>>())
                 && map.remove(&(instance as usize)).is_some()
         });
+        if removed {
+            // Before the box is dropped: no thread's FOUND entry passes it from now on.
+            FREED.fetch_add(1, Ordering::Release);
+        }
         // Dropped with the last instance: importers (fmpy) unload the library after each
         // free, and a table that outlived it would be lost at dlclose.
         if live.as_ref().is_some_and(HashMap::is_empty) {

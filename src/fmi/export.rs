@@ -803,6 +803,24 @@ mod tests {
         }
     }
 
+    /// A thread that found an instance live before does not follow its pointer once another
+    /// thread has freed it.
+    #[test]
+    fn an_instance_freed_on_another_thread_is_refused() {
+        let i = stepping();
+        assert_eq!(time(i), 0.0, "found live");
+        let address = i as usize;
+        // SAFETY: live, freed once, on the other thread.
+        std::thread::spawn(move || unsafe { fmi3FreeInstance(address as fmi3Instance) })
+            .join()
+            .expect("frees");
+        let mut t = f64::NAN;
+        // SAFETY: a freed pointer, which the library refuses without following it.
+        let status = unsafe { fmi3GetFloat64(i, &plant::TIME, 1, &mut t, 1) };
+        assert_eq!(status, fmi3Status_fmi3Error);
+        assert!(t.is_nan(), "nothing was read");
+    }
+
     #[test]
     fn a_panic_is_fatal_and_only_free_instance_is_left() {
         let i = stepping();
