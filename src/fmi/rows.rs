@@ -272,11 +272,19 @@ pub struct Table {
     /// The row of each stored value by [`Stored::code`] (`usize::MAX`: none).
     slots: Vec<usize>,
     vrs: HashMap<Source, u32>,
-    /// The row of each value reference (`u32::MAX`: none): every get and set looks one up,
-    /// and a binary search cost a closed loop 0.4 µs a step (measured with `cargo xtask
-    /// bench`).
+    /// The row of each value reference below [`DENSE`] (`u32::MAX`: none): every get and set
+    /// looks one up, and a binary search cost a closed loop 0.4 µs a step (measured with
+    /// `cargo xtask bench`).
     positions: Vec<u32>,
+    /// The value references from [`DENSE`] on with their rows, in order.
+    sparse: Vec<(u32, u32)>,
 }
+
+/// Value references below this are indexed by an array; those above, the controller's
+/// schedule entries from 10⁶ on, by a sorted list: an array up to them was 6 MB to fill at
+/// every load of the library, about 1 ms, which a master that unloads the library after each
+/// run (fmpy, the `fmi` crate once the last instance is freed) paid at every instantiation.
+const DENSE: u32 = 1 << 16;
 
 impl Table {
     /// The table of `description`, whose variables are the rows' (leaked with it: a table
@@ -292,28 +300,43 @@ impl Table {
             .iter()
             .map(|r| (r.source, r.variable.value_reference))
             .collect();
-        let last = rows.iter().map(|r| r.variable.value_reference).max();
-        let mut positions = vec![u32::MAX; last.map_or(0, |vr| vr as usize + 1)];
+        let dense = rows
+            .iter()
+            .map(|r| r.variable.value_reference)
+            .filter(|&vr| vr < DENSE)
+            .max();
+        let mut positions = vec![u32::MAX; dense.map_or(0, |vr| vr as usize + 1)];
+        let mut sparse = vec![];
         for (k, r) in rows.iter().enumerate() {
-            positions[r.variable.value_reference as usize] =
-                u32::try_from(k).expect("tables have fewer rows than u32::MAX");
+            let k = u32::try_from(k).expect("tables have fewer rows than u32::MAX");
+            match r.variable.value_reference {
+                vr if vr < DENSE => positions[vr as usize] = k,
+                vr => sparse.push((vr, k)),
+            }
         }
+        sparse.sort_unstable();
         Self {
             rows,
             description,
             slots,
             vrs,
             positions,
+            sparse,
         }
     }
 
     /// The position of the row with value reference `vr`.
     #[inline]
     pub fn position(&self, vr: u32) -> Option<usize> {
-        self.positions
-            .get(vr as usize)
-            .filter(|&&k| k != u32::MAX)
-            .map(|&k| k as usize)
+        if vr < DENSE {
+            self.positions
+                .get(vr as usize)
+                .filter(|&&k| k != u32::MAX)
+                .map(|&k| k as usize)
+        } else {
+            let i = self.sparse.binary_search_by_key(&vr, |&(vr, _)| vr).ok()?;
+            Some(self.sparse[i].1 as usize)
+        }
     }
 
     /// The position of the row of `vr`, a value reference the shared layer has already
@@ -402,6 +425,25 @@ pub fn misfit(row: &Row) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each row is found by its value reference, below [`DENSE`] and above it (the
+    /// controller's schedule), and a value reference past the last row is none.
+    #[test]
+    fn every_value_reference_finds_its_row() {
+        use crate::fmi::set::{Forearm, SetSpec};
+        let tables = Forearm::tables().expect("the forearm's set is valid");
+        let lqr = &tables.lqr;
+        assert!(lqr.rows.iter().any(|r| r.variable.value_reference > DENSE));
+        for table in [&tables.plant, lqr] {
+            for (k, row) in table.rows.iter().enumerate() {
+                let vr = row.variable.value_reference;
+                assert_eq!(table.position(vr), Some(k), "{}", row.variable.name);
+            }
+            let last = table.rows.iter().map(|r| r.variable.value_reference).max();
+            assert_eq!(table.position(last.expect("rows") + 1), None);
+            assert_eq!(table.position(u32::MAX), None);
+        }
+    }
 
     /// Every stored value of a set of 24 muscles has its own code below [`CODES`].
     #[test]
