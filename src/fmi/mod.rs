@@ -22,7 +22,7 @@ pub mod set;
 pub mod store;
 pub mod units;
 
-use description::Description;
+use description::{Description, Variable};
 
 /// The plant's C entry points as its library exports them, for the unit tests of the two
 /// boundaries.
@@ -73,9 +73,24 @@ pub trait Model: Clone + 'static {
     /// A model with every variable at its start value.
     fn new() -> Self;
 
+    /// The variable with value reference `vr`: every get and set looks up each of its
+    /// value references here. A model with a variable table answers from its index.
+    fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        Self::description().variable(vr)
+    }
+
     /// The value of a Float64 variable other than the independent one (time), which the
     /// instance answers itself.
     fn float64(&self, vr: u32) -> f64;
+
+    /// The values of the Float64 variables `vrs`, none of them the independent one, into
+    /// `values` (as many): one [`Model::float64`] each, unless the model shares the work
+    /// among them.
+    fn float64s(&self, vrs: &[u32], values: &mut [f64]) {
+        for (&vr, value) in vrs.iter().zip(values) {
+            *value = self.float64(vr);
+        }
+    }
 
     fn set_float64(&mut self, vr: u32, value: f64);
 

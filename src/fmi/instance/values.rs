@@ -56,7 +56,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         vr: u32,
         access: Access,
     ) -> Result<&'static Variable, Status> {
-        let Some(v) = M::description().variable(vr) else {
+        let Some(v) = self.model.variable(vr) else {
             return Err(self.error(format!("{function}: no variable has value reference {vr}")));
         };
         if Access::of(&v.kind) != access {
@@ -129,7 +129,8 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if self.state != State::InitializationMode {
             return Ok(());
         }
-        let variables = vrs.iter().filter_map(|&vr| M::description().variable(vr));
+        let model = &self.model;
+        let variables = vrs.iter().filter_map(|&vr| model.variable(vr));
         let initial_unknown = |v: &Variable| {
             matches!(
                 v.causality,
@@ -164,12 +165,23 @@ impl<M: Model, S: Sink> Instance<M, S> {
         if let Err(status) = self.check_counts(f, vrs.len(), values.len()) {
             return status;
         }
-        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            *value = match self.variable(f, vr, Access::Float) {
-                // The instance keeps the time (the experiment, the steps).
-                Ok(v) if v.causality == Causality::Independent => self.time,
-                Ok(_) => self.model.float64(vr),
+        let mut time = false;
+        for &vr in vrs {
+            match self.variable(f, vr, Access::Float) {
+                Ok(v) => time |= v.causality == Causality::Independent,
                 Err(status) => return status,
+            }
+        }
+        if !time {
+            self.model.float64s(vrs, values);
+            return Status::Ok;
+        }
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = self.model.variable(vr).expect("checked above");
+            *value = match v.causality {
+                // The instance keeps the time (the experiment, the steps).
+                Causality::Independent => self.time,
+                _ => self.model.float64(vr),
             };
         }
         Status::Ok
@@ -227,7 +239,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
             }
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = M::description().variable(vr).expect("checked above");
+            let v = self.model.variable(vr).expect("checked above");
             let (min, max) = range(v);
             let clamped = value.clamp(min, max);
             if clamped != value {
@@ -337,7 +349,7 @@ impl<M: Model, S: Sink> Instance<M, S> {
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             self.model.set_boolean(vr, value);
-            if M::description().variable(vr).map(|v| v.causality) != Some(Causality::Input) {
+            if self.model.variable(vr).map(|v| v.causality) != Some(Causality::Input) {
                 self.initialized = false;
             }
         }
