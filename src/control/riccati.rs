@@ -9,8 +9,9 @@
 //!
 //! for Q = Qᵀ ⪰ 0 and R = Rᵀ ≻ 0 with (A, B) stabilisable and (Q, A) detectable, and the LQR
 //! gain K = R⁻¹BᵀP. It is written for the forearm's design (n = 8, m = 2, eigenvalues of A
-//! from −800 to +30, entries up to 2·10⁵, r down to 10⁻⁴) and for small systems in general:
-//! the Lyapunov solver's cost grows as n⁶.
+//! from −800 to +30, entries up to 2·10⁵, r down to 10⁻⁴), the larger muscle sets' (n = 20
+//! for six muscles, 38 for twelve) and dense systems of up to a few hundred states in
+//! general: every step costs O(n³).
 //!
 //! # Method
 //!
@@ -43,16 +44,19 @@
 //!    Res is a small difference of large terms, so it is summed in about twice the working
 //!    precision (Dot2 of Ogita, Rump & Oishi 2005), with P̃G̃P̃ = WᵀW, W = B̂ᵀP̃: the refinement
 //!    then converges to P̃ correct to the data's rounding, not to the residual's. Each
-//!    Lyapunov equation is solved in its Kronecker form (an LU of the n² × n² matrix
-//!    I ⊗ Aᵀ + Aᵀ ⊗ I and one step of iterative refinement, Skeel 1980; Bartels & Stewart
-//!    1972 would be the method for large n).
+//!    Lyapunov equation is solved by Bartels & Stewart's method (1972) on the real Schur
+//!    form of the closed loop, with one step of iterative refinement ([`lyapunov`]). Two
+//!    Newton steps follow the sign function on the design cases.
 //! 6. **Result**: P = D⁻¹P̃D⁻¹, K = R⁻¹BᵀP, the residual and the closed-loop abscissa, which
 //!    must be negative beyond rounding, below −nε‖Ã − B̃KD‖ (else
 //!    [`RiccatiError::NoStabilisingSolution`]).
 //!
 //! Why not an ordered Schur method (Laub 1979; scipy's `solve_continuous_are` is its QZ
 //! variant)? nalgebra cannot reorder a Schur form, and the refinement makes the first
-//! method's accuracy matter little.
+//! method's accuracy matter little. Why nalgebra and not faer for the Schur forms? At these
+//! sizes (n ≤ 40, the Hamiltonian 2n ≤ 80) the decompositions take microseconds to a few
+//! hundred; faer's blocked, vectorised kernels pay off for matrices of hundreds of rows,
+//! and the FMU libraries would carry a second linear-algebra crate for it.
 //!
 //! # Accuracy
 //!
@@ -64,7 +68,7 @@
 //! to scipy's own accuracy (≤ 6e-12), and on badly scaled cases with rank-1 Q where scipy
 //! is wrong from the 8th digit on (kind `hard`), with an exactly refined reference to 1e-14.
 //! Far beyond the design range (D spanning 10⁷, r = 10⁻⁸) the closed loop's poles span so
-//! many decades that the Kronecker solves lose digits and P may be good to 1e-8 only.
+//! many decades that the Lyapunov solves lose digits and P may be good to 1e-8 only.
 //!
 //! # References
 //!
@@ -89,11 +93,12 @@
 //!   26(6), 1955–1988, 2005.
 //! - J. D. Roberts, "Linear model reduction and solution of the algebraic Riccati equation
 //!   by use of the sign function", Int. J. Control 32(4), 677–687, 1980.
-//! - R. D. Skeel, "Iterative refinement implies numerical stability for Gaussian
-//!   elimination", Math. Comput. 35(151), 817–832, 1980.
 
+mod lyapunov;
+
+use lyapunov::SchurLyapunov;
 use nalgebra::linalg::balancing::balance_parlett_reinsch;
-use nalgebra::{ColPivQR, Complex, DMatrix, DVector, SVD, Schur, SymmetricEigen};
+use nalgebra::{ColPivQR, Complex, DMatrix, SVD, Schur, SymmetricEigen};
 use thiserror::Error;
 
 /// Relative size below which a quantity counts as zero: the asymmetry of Q and R, a negative
@@ -238,8 +243,8 @@ pub fn solve_care(
 
 /// The solution X of the Lyapunov equation AᵀX + XA + Q = 0 (symmetric when Q is), unique
 /// when no two eigenvalues of A add up to zero. After a Parlett–Reinsch balancing of A, it
-/// solves the Kronecker form (I ⊗ Aᵀ + Aᵀ ⊗ I) vec X = −vec Q by LU: n² unknowns, about
-/// n⁶ flops, meant for n up to a few tens.
+/// solves it by Bartels & Stewart's method on the real Schur form of A, with one step of
+/// iterative refinement: O(n³).
 pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
     let n = a.nrows();
     if n == 0 || a.ncols() != n {
@@ -274,7 +279,9 @@ pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>
         });
     }
     let qb = DMatrix::from_fn(n, n, |i, j| q[(i, j)] * d[i] * d[j]);
-    let xb = lyapunov_kronecker(&ab, &qb).ok_or(RiccatiError::SingularLyapunov { separation })?;
+    let xb = SchurLyapunov::new(&ab)?
+        .solve(&qb)
+        .ok_or(RiccatiError::SingularLyapunov { separation })?;
     Ok(DMatrix::from_fn(n, n, |i, j| xb[(i, j)] / (d[i] * d[j])))
 }
 
@@ -623,7 +630,10 @@ fn newton_refine(
     let (mut p, mut best, mut best_relative) = (p.clone(), p, relative);
     for _ in 0..NEWTON_MAX_ITER {
         let closed = a - b_hat * b_hat.tr_mul(&p);
-        let Some(step) = lyapunov_kronecker(&closed, &res) else {
+        let Some(step) = SchurLyapunov::new(&closed)
+            .ok()
+            .and_then(|lyapunov| lyapunov.solve(&res))
+        else {
             break;
         };
         p += step;
@@ -652,34 +662,10 @@ fn newton_refine(
     }
 }
 
-/// X with AᵀX + XA + Q = 0 from (I ⊗ Aᵀ + Aᵀ ⊗ I) vec X = −vec Q (LU with partial
-/// pivoting, then one step of iterative refinement, which makes it componentwise backward
-/// stable: Skeel 1980); None if singular.
-fn lyapunov_kronecker(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    let n = a.nrows();
-    let mut k = DMatrix::zeros(n * n, n * n);
-    for j in 0..n {
-        for i in 0..n {
-            for l in 0..n {
-                // (AᵀX)ᵢⱼ = Σₗ Aₗᵢ Xₗⱼ and (XA)ᵢⱼ = Σₗ Xᵢₗ Aₗⱼ; vec is column-major.
-                k[(i + j * n, l + j * n)] += a[(l, i)];
-                k[(i + j * n, i + l * n)] += a[(l, j)];
-            }
-        }
-    }
-    let lu = k.lu();
-    let solve = |q: &DMatrix<f64>| {
-        let x = lu.solve(&DVector::from_iterator(n * n, q.iter().map(|v| -v)))?;
-        Some(DMatrix::from_column_slice(n, n, x.as_slice()))
-    };
-    let mut x = solve(q)?;
-    x += solve(&(a.tr_mul(&x) + &x * a + q))?;
-    x.iter().all(|v| v.is_finite()).then_some(x)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DVector;
     use serde_json::Value;
     use std::time::Instant;
 
@@ -845,6 +831,107 @@ mod tests {
         assert!(relative_error(&sol.p, &m(2, 2, &[s3, 1.0, 1.0, s3])) <= 1e-15);
         assert!(relative_error(&sol.gain, &m(1, 2, &[1.0, s3])) <= 1e-15);
         assert!((sol.closed_loop_abscissa + s3 / 2.0).abs() <= 1e-14);
+    }
+
+    /// Householder reflection I − 2vvᵀ/vᵀv of v = (1, 2, …, n): orthogonal, no zero entry.
+    fn reflection(n: usize) -> DMatrix<f64> {
+        let v = DMatrix::from_fn(n, 1, |i, _| 1.0 + i as f64);
+        DMatrix::identity(n, n) - &v * v.transpose() * (2.0 / v.norm_squared())
+    }
+
+    #[test]
+    fn ten_double_integrators_in_rotated_coordinates() {
+        // n = 20: ten decoupled double integrators ẍ = u (as `double_integrator`), Q = I,
+        // R = I, in coordinates x = Hz rotated by an orthogonal H. Q stays I, so
+        // P = H blockdiag([√3 1; 1 √3]) Hᵀ and K = blockdiag([1 √3]) Hᵀ.
+        let (n, m) = (20, 10);
+        let s3 = 3.0_f64.sqrt();
+        let (mut a, mut b, mut p, mut k) = (
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, m),
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(m, n),
+        );
+        for i in 0..m {
+            let (x, v) = (2 * i, 2 * i + 1);
+            a[(x, v)] = 1.0;
+            b[(v, i)] = 1.0;
+            p[(x, x)] = s3;
+            p[(v, v)] = s3;
+            p[(x, v)] = 1.0;
+            p[(v, x)] = 1.0;
+            k[(i, x)] = 1.0;
+            k[(i, v)] = s3;
+        }
+        let h = reflection(n);
+        let sol = solve_care(
+            &(&h * a * h.transpose()),
+            &(&h * b),
+            &DMatrix::identity(n, n),
+            &DMatrix::identity(m, m),
+        )
+        .expect("ten double integrators");
+        let (p, k) = (&h * p * h.transpose(), k * h.transpose());
+        // The rotation's own rounding is a few ε.
+        assert!(
+            relative_error(&sol.p, &p) <= 1e-14,
+            "{:e}",
+            relative_error(&sol.p, &p)
+        );
+        assert!(relative_error(&sol.gain, &k) <= 1e-14);
+        assert!((sol.closed_loop_abscissa + s3 / 2.0).abs() <= 1e-13);
+        assert!(sol.residual <= 1e-15, "{:e}", sol.residual);
+    }
+
+    #[test]
+    fn elbow6_linearisation_of_twenty_states() {
+        // The six-muscle elbow's design (n = 20, m = 6) as its controller FMU makes it by
+        // default: full state, θ = 0, r = 0.01, every Rᵢ = 100. scipy's P for the same
+        // linearisation is tests/python/test_elbow6_fmus.py's check; here what P must be.
+        use crate::control::linearize::linearize;
+        use crate::control::lqr::{InputWeights, Strategy};
+        let params = crate::muscle_set::elbow6_set()
+            .params::<6>()
+            .expect("elbow6");
+        let op = crate::operating_point::operating_point(&params, 0.0).expect("holds θ = 0");
+        let lin = linearize::<20, 6>(&params, &op);
+        let dynamic = |x: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, x);
+        let a = dynamic(lin.a.as_slice(), 20, 20);
+        let b = dynamic(lin.b.as_slice(), 20, 6);
+        let q = dynamic(
+            Strategy::FullState.state_weight(&params, &lin).as_slice(),
+            20,
+            20,
+        );
+        let r = DMatrix::identity(6, 6) * InputWeights::<6>::uniform(100.0).muscle[0] * 0.01;
+        let sol = solve_care(&a, &b, &q, &r).expect("elbow6 design");
+        println!(
+            "elbow6: residual {:.1e}, abscissa {:.3e}",
+            sol.residual, sol.closed_loop_abscissa
+        );
+        assert!(sol.residual <= 1e-13, "residual {:e}", sol.residual);
+        assert_eq!(sol.p, sol.p.transpose());
+        let lowest = sol.p.clone().symmetric_eigenvalues().min();
+        assert!(lowest >= -1e-12 * sol.p.norm(), "P ⪰ 0 ({lowest:e})");
+        let gain = r.clone().lu().solve(&(b.transpose() * &sol.p)).expect("R");
+        assert!(relative_error(&sol.gain, &gain) <= 1e-12);
+        // The abscissa of A − BK, formed here from K, agrees with the solver's.
+        let closed = &a - &b * &sol.gain;
+        let abscissa = closed
+            .complex_eigenvalues()
+            .iter()
+            .fold(f64::NEG_INFINITY, |m, l| m.max(l.re));
+        assert!(abscissa < 0.0);
+        assert!(
+            (abscissa - sol.closed_loop_abscissa).abs() <= 1e-9 * abscissa.abs(),
+            "{abscissa} vs {}",
+            sol.closed_loop_abscissa
+        );
+        // The closed loop's Lyapunov equation at n = 20.
+        let x = solve_lyapunov(&closed, &q).expect("Hurwitz closed loop");
+        let res = closed.tr_mul(&x) + &x * &closed + &q;
+        let scale = 2.0 * closed.abs().tr_mul(&x.abs()).norm() + q.norm();
+        assert!(res.norm() <= 1e-13 * scale, "{:e}", res.norm() / scale);
     }
 
     #[test]
