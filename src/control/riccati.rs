@@ -519,8 +519,11 @@ fn matrix_sign(h: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
         if !change.is_finite() {
             break;
         }
-        // Converged, or no longer converging quadratically: at rounding level.
-        if change <= SIGN_TOL || (change < 1e-6 && change > 0.5 * last) {
+        // Converged: the change estimates the error of the last iterate, and in the
+        // quadratic phase (unscaled) that of the new one is about its square. Or no longer
+        // converging quadratically: at rounding level.
+        let converged = change <= SIGN_TOL || (!scaled && change * change <= SIGN_TOL);
+        if converged || (change < 1e-6 && change > 0.5 * last) {
             return Ok(z);
         }
         if change < 1e-2 {
@@ -563,11 +566,12 @@ fn stable_graph(s: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiError> {
     Ok((&p + p.transpose()) * 0.5)
 }
 
-/// Res(P) = AᵀP + PA − PGP + Q and ‖Res‖_F / (‖Q‖_F + 2‖AᵀP‖_F + ‖PGP‖_F), with G = B̂B̂ᵀ.
+/// Res(P) = AᵀP + PA − PGP + Q and ‖Res‖_F / (‖Q‖_F + 2‖AᵀP‖_F + ‖PGP‖_F), with G = B̂B̂ᵀ,
+/// for symmetric P and Q (so Res is symmetric: its upper triangle is computed).
 ///
 /// Res is a small difference of large terms (near cheap control BᵀP ≪ |B||P| too, as P
 /// tends to a P₀ with P₀B = 0), so each entry is summed in about twice the working
-/// precision ([`dot2`]) from PGP = WᵀW with W = B̂ᵀP kept as W + δW: the Newton refinement
+/// precision ([`Dot2`]) from PGP = WᵀW with W = B̂ᵀP kept as W + δW: the Newton refinement
 /// is then limited by the data, not by the rounding errors of its residual.
 fn riccati_residual(
     a: &DMatrix<f64>,
@@ -580,23 +584,30 @@ fn riccati_residual(
     let mut w_low = DMatrix::zeros(m, n);
     for i in 0..m {
         for j in 0..n {
-            (w[(i, j)], w_low[(i, j)]) = dot2((0..n).map(|k| (b_hat[(k, i)], p[(k, j)])));
+            let mut sum = Dot2::default();
+            sum.add_products(b_hat.column(i).as_slice(), p.column(j).as_slice());
+            (w[(i, j)], w_low[(i, j)]) = sum.value();
         }
     }
-    let res = DMatrix::from_fn(n, n, |i, j| {
-        let atp = (0..n).map(|k| (a[(k, i)], p[(k, j)]));
-        let pa = (0..n).map(|k| (p[(i, k)], a[(k, j)]));
-        let pgp = (0..m).flat_map(|k| {
-            [
-                (-w[(k, i)], w[(k, j)]),
-                (-w[(k, i)], w_low[(k, j)]),
-                (-w_low[(k, i)], w[(k, j)]),
-            ]
-        });
-        let (high, low) = dot2(atp.chain(pa).chain(pgp).chain([(q[(i, j)], 1.0)]));
-        high + low
-    });
-    let res = (&res + res.transpose()) * 0.5;
+    // Res is symmetric: its upper triangle, from columns only, so every product runs over
+    // contiguous memory ((PA)ᵢⱼ = Pᵢ · Aⱼ with P = Pᵀ).
+    let mut res = DMatrix::zeros(n, n);
+    for j in 0..n {
+        for i in 0..=j {
+            let mut sum = Dot2::default();
+            sum.add_products(a.column(i).as_slice(), p.column(j).as_slice());
+            sum.add_products(p.column(i).as_slice(), a.column(j).as_slice());
+            for k in 0..m {
+                sum.add(-w[(k, i)], w[(k, j)]);
+                sum.add(-w[(k, i)], w_low[(k, j)]);
+                sum.add(-w_low[(k, i)], w[(k, j)]);
+            }
+            sum.add(q[(i, j)], 1.0);
+            let (high, low) = sum.value();
+            res[(i, j)] = high + low;
+            res[(j, i)] = high + low;
+        }
+    }
     let scale = q.norm() + 2.0 * a.tr_mul(p).norm() + w.tr_mul(&w).norm();
     let relative = if scale > 0.0 { res.norm() / scale } else { 0.0 };
     (res, relative)
@@ -604,18 +615,33 @@ fn riccati_residual(
 
 /// Σ xᵢyᵢ as if in twice the working precision, as an unevaluated sum high + low: Dot2 of
 /// Ogita, Rump & Oishi (2005), with Knuth's TwoSum and the FMA's exact product error.
-fn dot2(terms: impl Iterator<Item = (f64, f64)>) -> (f64, f64) {
-    let (mut sum, mut error) = (0.0_f64, 0.0_f64);
-    for (x, y) in terms {
+#[derive(Default)]
+struct Dot2 {
+    sum: f64,
+    error: f64,
+}
+
+impl Dot2 {
+    #[inline]
+    fn add(&mut self, x: f64, y: f64) {
         let product = x * y;
         let product_error = x.mul_add(y, -product);
-        let next = sum + product;
-        let z = next - sum;
-        error += (sum - (next - z)) + (product - z) + product_error;
-        sum = next;
+        let next = self.sum + product;
+        let z = next - self.sum;
+        self.error += (self.sum - (next - z)) + (product - z) + product_error;
+        self.sum = next;
     }
-    let high = sum + error;
-    (high, error - (high - sum))
+
+    fn add_products(&mut self, x: &[f64], y: &[f64]) {
+        for (x, y) in x.iter().zip(y) {
+            self.add(*x, *y);
+        }
+    }
+
+    fn value(&self) -> (f64, f64) {
+        let high = self.sum + self.error;
+        (high, self.error - (high - self.sum))
+    }
 }
 
 /// Newton's method (Kleinman 1968) on the Riccati residual from p, in defect-correction
