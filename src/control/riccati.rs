@@ -96,9 +96,9 @@
 
 mod lyapunov;
 
-use lyapunov::SchurLyapunov;
+use lyapunov::{SchurLyapunov, real_schur};
 use nalgebra::linalg::balancing::balance_parlett_reinsch;
-use nalgebra::{ColPivQR, Complex, DMatrix, SVD, Schur, SymmetricEigen};
+use nalgebra::{ColPivQR, Complex, DMatrix, SVD, SymmetricEigen};
 use thiserror::Error;
 
 /// Relative size below which a quantity counts as zero: the asymmetry of Q and R, a negative
@@ -454,7 +454,7 @@ fn check_modes(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> Result<(
 }
 
 fn eigenvalues(x: &DMatrix<f64>, what: &'static str) -> Result<Vec<Complex<f64>>, RiccatiError> {
-    Schur::try_new(x.clone(), f64::EPSILON, QR_SWEEPS_PER_DIM * x.nrows())
+    real_schur(x)
         .map(|s| s.complex_eigenvalues().iter().copied().collect())
         .ok_or(RiccatiError::Decomposition(what))
 }
@@ -909,27 +909,33 @@ mod tests {
         assert!(sol.residual <= 1e-15, "{:e}", sol.residual);
     }
 
+    /// elbow6's A, B and Q of `strategy` at `angle` (n = 20, m = 6).
+    fn elbow6(
+        angle: f64,
+        strategy: crate::control::lqr::Strategy,
+    ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        use crate::control::linearize::linearize;
+        let params = crate::muscle_set::elbow6_set()
+            .params::<6>()
+            .expect("elbow6");
+        let op = crate::operating_point::operating_point(&params, angle).expect("holds");
+        let lin = linearize::<20, 6>(&params, &op);
+        let dynamic = |x: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, x);
+        let q = strategy.state_weight(&params, &lin);
+        (
+            dynamic(lin.a.as_slice(), 20, 20),
+            dynamic(lin.b.as_slice(), 20, 6),
+            dynamic(q.as_slice(), 20, 20),
+        )
+    }
+
     #[test]
     fn elbow6_linearisation_of_twenty_states() {
         // The six-muscle elbow's design (n = 20, m = 6) as its controller FMU makes it by
         // default: full state, θ = 0, r = 0.01, every Rᵢ = 100. scipy's P for the same
-        // linearisation is tests/python/test_elbow6_fmus.py's check; here what P must be.
-        use crate::control::linearize::linearize;
-        use crate::control::lqr::{InputWeights, Strategy};
-        let params = crate::muscle_set::elbow6_set()
-            .params::<6>()
-            .expect("elbow6");
-        let op = crate::operating_point::operating_point(&params, 0.0).expect("holds θ = 0");
-        let lin = linearize::<20, 6>(&params, &op);
-        let dynamic = |x: &[f64], rows, cols| DMatrix::from_column_slice(rows, cols, x);
-        let a = dynamic(lin.a.as_slice(), 20, 20);
-        let b = dynamic(lin.b.as_slice(), 20, 6);
-        let q = dynamic(
-            Strategy::FullState.state_weight(&params, &lin).as_slice(),
-            20,
-            20,
-        );
-        let r = DMatrix::identity(6, 6) * InputWeights::<6>::uniform(100.0).muscle[0] * 0.01;
+        // linearisation is tests/python/test_elbow6_design.py's check; here what P must be.
+        let (a, b, q) = elbow6(0.0, crate::control::lqr::Strategy::FullState);
+        let r = DMatrix::identity(6, 6);
         let sol = solve_care(&a, &b, &q, &r).expect("elbow6 design");
         println!(
             "elbow6: residual {:.1e}, abscissa {:.3e}",
@@ -958,6 +964,24 @@ mod tests {
         let res = closed.tr_mul(&x) + &x * &closed + &q;
         let scale = 2.0 * closed.abs().tr_mul(&x.abs()).norm() + q.norm();
         assert!(res.norm() <= 1e-13 * scale, "{:e}", res.norm() / scale);
+    }
+
+    #[test]
+    fn elbow6_near_cheap_control_where_the_schur_iteration_needs_a_looser_deflation() {
+        // The joint-position design at θ = −0.7 rad with r = 1e-5 (the planner's gains,
+        // xtask/python/movement.py): nalgebra's QR iteration on this closed loop ran out at
+        // the deflation threshold ε, and the design failed ([`lyapunov::real_schur`]).
+        let (a, b, q) = elbow6(-0.7, crate::control::lqr::Strategy::JointPosition);
+        let r = DMatrix::identity(6, 6) * (1e-5 * 100.0);
+        let sol = solve_care(&a, &b, &q, &r).expect("elbow6 at −0.7 rad, r = 1e-5");
+        assert!(sol.residual <= 1e-13, "residual {:e}", sol.residual);
+        // Formed from K in the original coordinates (nalgebra's own complex_eigenvalues
+        // iterates without limit where the QR iteration cannot deflate).
+        let abscissa = eigenvalues(&(&a - &b * &sol.gain), "A − BK")
+            .expect("eigenvalues")
+            .iter()
+            .fold(f64::NEG_INFINITY, |m, l| m.max(l.re));
+        assert!(abscissa < 0.0 && sol.closed_loop_abscissa < 0.0);
     }
 
     #[test]

@@ -4,7 +4,19 @@
 //! block by block. About 25n³ flops for the Schur form, 8n³ per right-hand side.
 
 use super::{QR_SWEEPS_PER_DIM, RiccatiError};
-use nalgebra::{DMatrix, Schur};
+use nalgebra::{DMatrix, Dyn, Schur};
+
+/// nalgebra's real Schur form of `x`. Its QR iteration deflates a subdiagonal entry once
+/// it is below ε(|tᵢᵢ| + |tⱼⱼ|); on some graded matrices rounding keeps one just above that
+/// and the iteration runs out (seen on a 20-state closed loop near cheap control, which
+/// more iterations did not help). Then the threshold is relaxed to 8ε and 64ε: a backward
+/// error of that size, where the QR algorithm's own is a modest multiple of ε anyway.
+pub(super) fn real_schur(x: &DMatrix<f64>) -> Option<Schur<f64, Dyn>> {
+    let sweeps = QR_SWEEPS_PER_DIM * x.nrows();
+    [1.0, 8.0, 64.0]
+        .into_iter()
+        .find_map(|factor| Schur::try_new(x.clone(), factor * f64::EPSILON, sweeps))
+}
 
 /// A factored Lyapunov operator X ↦ AᵀX + XA, to solve for one or more right-hand sides.
 pub(super) struct SchurLyapunov {
@@ -18,8 +30,7 @@ pub(super) struct SchurLyapunov {
 impl SchurLyapunov {
     /// The real Schur form of `a`.
     pub(super) fn new(a: &DMatrix<f64>) -> Result<Self, RiccatiError> {
-        let n = a.nrows();
-        let (u, t) = Schur::try_new(a.clone(), f64::EPSILON, QR_SWEEPS_PER_DIM * n)
+        let (u, t) = real_schur(a)
             .ok_or(RiccatiError::Decomposition(
                 "real Schur form of the Lyapunov equation's matrix",
             ))?
