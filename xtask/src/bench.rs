@@ -5,6 +5,7 @@
 //! Python process's for fmpy and the peers), each batch long enough ([`MIN_BATCH`]) for the
 //! clock's resolution not to matter; the fastest and slowest batch give its spread.
 
+use crate::bench_design;
 use crate::master::{self, Imports};
 use crate::{peers, suite};
 use cpu_time::ThreadTime;
@@ -699,9 +700,13 @@ fn design_section(report: &mut Report, imports: &Imports) -> Result<(), String> 
         "forearm_plant.fmu: fmi3Reset, initialise at the equilibrium".into(),
         sample(|| equilibrium(&mut plant).expect("initialises")),
     ));
+    let (scaling, targets) = bench_design::rows(imports.lqr())?;
+    rows.extend(scaling);
     for (name, time) in rows {
         report.row(&[name, time.show(1e-6, 1)]);
     }
+    report.line("\nTargets (issue 18), in this run:\n");
+    targets.into_iter().for_each(|line| report.line(line));
     Ok(())
 }
 
