@@ -31,8 +31,9 @@
 //!    it), but the cost does not see that mode and P is not the unique solution ⪰ 0 — for an
 //!    LQR design that is a modelling error.
 //! 4. **Matrix sign function** of H̃ by Newton's iteration Z ← (cZ + (cZ)⁻¹)/2 with
-//!    determinant scaling c = |det Z|^(−1/2n) until the change is at rounding level
-//!    (Roberts 1980; Byers 1987; Kenney & Laub 1991, 1995), each iterate made exactly
+//!    determinant scaling c = |det Z|^(−1/2n) until the iterate is accurate to rounding
+//!    level (in the quadratic phase its error is about the square of the last change;
+//!    Roberts 1980; Byers 1987; Kenney & Laub 1991, 1995), each iterate made exactly
 //!    Hamiltonian again. The stable invariant subspace of H̃ is the range of [I; P̃] and of
 //!    I − sign(H̃); with an orthonormal basis [U₁; U₂] of the latter (QR with column
 //!    pivoting), P̃ = U₂U₁⁻¹ as in Laub's method (Byers's least-squares formula for P̃ from
@@ -45,8 +46,7 @@
 //!    precision (Dot2 of Ogita, Rump & Oishi 2005), with P̃G̃P̃ = WᵀW, W = B̂ᵀP̃: the refinement
 //!    then converges to P̃ correct to the data's rounding, not to the residual's. Each
 //!    Lyapunov equation is solved by Bartels & Stewart's method (1972) on the real Schur
-//!    form of the closed loop, with one step of iterative refinement ([`lyapunov`]). Two
-//!    Newton steps follow the sign function on the design cases.
+//!    form of the closed loop, with one step of iterative refinement ([`lyapunov`]).
 //! 6. **Result**: P = D⁻¹P̃D⁻¹, K = R⁻¹BᵀP, the residual and the closed-loop abscissa, which
 //!    must be negative beyond rounding, below −nε‖Ã − B̃KD‖ (else
 //!    [`RiccatiError::NoStabilisingSolution`]).

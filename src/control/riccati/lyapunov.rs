@@ -1,7 +1,7 @@
 //! The Lyapunov equation AᵀX + XA + Q = 0 by the method of Bartels & Stewart (1972): with
 //! the real Schur form A = UTUᵀ (U orthogonal, T upper quasi-triangular with 1 × 1 and
 //! 2 × 2 diagonal blocks), Y = UᵀXU solves TᵀY + YT = −UᵀQU, a triangular system solved
-//! block by block. About 25n³ flops for the Schur form, 8n³ per right-hand side.
+//! block by block: O(n³) for the Schur form and for each right-hand side.
 
 use super::{QR_SWEEPS_PER_DIM, RiccatiError};
 use nalgebra::{DMatrix, Dyn, Schur};
