@@ -1,6 +1,7 @@
 //! `cargo xtask`: the project's tasks.
 
 mod bench;
+mod bench_design;
 mod bench_study;
 mod control;
 mod cross;
