@@ -632,7 +632,8 @@ fn initialise_lqr(lqr: &mut InstanceCS, strategy: i64) {
     lqr.exit_initialization_mode().expect("init");
 }
 
-fn design_section(report: &mut Report, imports: &Imports) -> Result<(), String> {
+/// The section's rows; returns its issue 18 target lines.
+fn design_section(report: &mut Report, imports: &Imports) -> Result<Vec<String>, String> {
     report.heading("4. The control design at initialisation (the thesis's nominal plant, θ = 0)");
     report.table(&["step", "µs (spread)"]);
     let p = Params::default();
@@ -709,9 +710,7 @@ fn design_section(report: &mut Report, imports: &Imports) -> Result<(), String> 
     for (name, time) in rows {
         report.row(&[name, time.show(1e-6, 1)]);
     }
-    report.line("\nTargets (issue 18), in this run:\n");
-    targets.into_iter().for_each(|line| report.line(line));
-    Ok(())
+    Ok(targets)
 }
 
 fn limit_section(report: &mut Report, core: &Core, fmu: &FmuSteps) {
@@ -929,7 +928,7 @@ pub fn run(options: &Options) -> Result<(), String> {
     let core = core_section(&mut report)?;
     let fmu = fmu_section(&mut report, &imports)?;
     let loops = loop_section(&mut report, &imports)?;
-    design_section(&mut report, &imports)?;
+    let design_targets = design_section(&mut report, &imports)?;
     limit_section(&mut report, &core, &fmu);
     let default_step = fmu
         .iter()
@@ -947,6 +946,9 @@ pub fn run(options: &Options) -> Result<(), String> {
     let study = bench_study::study_section(&mut report)?;
 
     report.heading("Targets (issue 18)");
+    design_targets
+        .into_iter()
+        .for_each(|line| report.line(line));
     bench_study::targets(&mut report, &study);
 
     report.heading("Targets (issue 8)");
