@@ -2,8 +2,8 @@
 
 On a cluster the runner first makes the workers able to run it whatever their file system:
 unless the cluster is a LocalCluster of this process (whose workers share its sys.path), it
-uploads this package, ``demo`` (the closed-loop master) and ``fmu_variables`` (which it
-addresses the variables with) as a zip to the scheduler, which
+uploads this package, ``demo`` (the closed-loop master), ``fmu_variables`` (which it
+addresses the variables with) and ``unpacked`` (which it unpacks the FMUs with) as a zip to the scheduler, which
 unpickles the tasks, and the workers (``Client.upload_file``); it registers an
 ``FmuPlugin`` that carries the .fmu bytes, so each worker unpacks the FMUs into a temporary
 folder of its own. Runs go out in chunks, a
@@ -39,9 +39,9 @@ CHUNK_RUNS = 64
 #: Seconds to wait for a first worker (one just started, or a cluster scaling up).
 WORKER_TIMEOUT = 60
 PACKAGE = Path(__file__).resolve().parent
-#: The closed-loop master the workers import beside this package, and the module it reads
-#: the model descriptions' value references and items with.
-BESIDE = [PACKAGE.parent / "demo.py", PACKAGE.parent / "fmu_variables.py"]
+#: The closed-loop master the workers import beside this package, and the modules it reads
+#: the model descriptions' value references and items with and unpacks the FMUs with.
+BESIDE = [PACKAGE.parent / name for name in ("demo.py", "fmu_variables.py", "unpacked.py")]
 
 
 @dataclass
