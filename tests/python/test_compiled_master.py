@@ -11,16 +11,26 @@
    hand-mass drops) and one of the controller alone (the gains over r, r = 0 refused) give the
    same rows under both masters.
 3. The module's own behaviour: an FMU from its .fmu or its unpacked folder; a refused call
-   raises FMICallException worded as fmpy's, the FMU's reason in ``messages``; a freed
-   instance, a file that is no FMU and one instance passed as both FMUs raise Python errors;
-   the GIL is released while a loop runs (another thread runs meanwhile).
+   raises FMICallException, fmpy's sentence followed by the instance and the FMU's reason,
+   with fmpy's attributes; a freed instance, a file that is no FMU, an FMI 2 FMU, lengths that
+   do not match, durations and steps a run cannot take, rows beyond memory and one instance
+   passed as both FMUs raise Python errors that say which; the GIL is released while a loop
+   runs (another thread runs meanwhile), and a signal handler's exception stops a run (the
+   instance is the run's alone meanwhile).
+
+The suite (``cargo xtask test``) sets FOREARM_MASTER_REQUIRED, as CI sets CI: then a missing
+module fails the file instead of skipping it.
 """
 
 from __future__ import annotations
 
+import os
+import signal
+import subprocess
 import sys
 import threading
 import time
+import zipfile
 
 import numpy as np
 import pyarrow.parquet as pq
@@ -34,9 +44,12 @@ import demo  # noqa: E402
 from forearm_sweep import runner, sampling, study, worker  # noqa: E402
 from fmu_variables import Variables  # noqa: E402
 
-forearm_master = pytest.importorskip(
-    "forearm_master", reason="the compiled master is built into .venv by cargo xtask test (maturin develop)"
-)
+if os.environ.get("FOREARM_MASTER_REQUIRED") or os.environ.get("CI"):
+    import forearm_master  # noqa: E402  (built by the suite: missing is a failure)
+else:
+    forearm_master = pytest.importorskip(
+        "forearm_master", reason="the compiled master is built into .venv by cargo xtask test (maturin develop)"
+    )
 
 pytestmark = pytest.mark.rust
 
@@ -222,9 +235,12 @@ def test_a_refused_call_raises_with_fmpys_wording_and_keeps_the_fmus_reason(fmus
     instance.enterInitializationMode()
     with pytest.raises(forearm_master.FMICallException) as error:
         instance.exitInitializationMode()
-    assert str(error.value) == "fmi3ExitInitializationMode failed with status 3 (error)."
     statuses = [status for status, _ in instance.messages]
     assert statuses == [3] and "r = 0" in instance.messages[0][1], instance.messages
+    (reason,) = instance.messages
+    assert str(error.value) == f'fmi3ExitInitializationMode failed with status 3 (error). Instance "lqr" logged: {reason[1]}'
+    assert (error.value.function, error.value.status, error.value.instance) == ("fmi3ExitInitializationMode", 3, "lqr")
+    assert error.value.messages == [reason]
     instance.clear_messages()
     assert instance.messages == []
     instance.reset()  # back to Instantiated: the instance serves again
@@ -235,11 +251,18 @@ def test_a_refused_call_raises_with_fmpys_wording_and_keeps_the_fmus_reason(fmus
         instance.getFloat64(variables.vrs(["r"]))
 
 
-def test_wrong_arguments_raise_python_errors(fmus, tmp_path):
+def test_wrong_arguments_raise_python_errors(fmus, plant_fmu2, tmp_path):
     not_an_fmu = tmp_path / "plain.fmu"
     not_an_fmu.write_text("no zip")
     with pytest.raises(OSError, match="plain.fmu"):
         forearm_master.Fmu(not_an_fmu)
+    no_description = tmp_path / "empty.fmu"
+    with zipfile.ZipFile(no_description, "w") as archive:
+        archive.writestr("readme.txt", "no model description")
+    with pytest.raises(OSError, match="empty.fmu: not an FMU: no modelDescription.xml$"):
+        forearm_master.Fmu(no_description)
+    with pytest.raises(OSError, match=r"forearm_plant_fmi2.fmu: an FMI 2\.0 FMU; forearm_master loads FMI 3\.0 only$"):
+        forearm_master.Fmu(plant_fmu2)
     with pytest.raises(OSError):
         forearm_master.Fmu(tmp_path / "missing.fmu")
     lqr = forearm_master.Fmu(fmus["lqr"]).instantiate("lqr")
@@ -275,3 +298,142 @@ def test_the_gil_is_released_while_a_loop_runs(fmus):
     # GIL held through the loop the other thread could not have run in the middle half of it.
     quarter = (end - start) / 4
     assert any(start + quarter < t < end - quarter for t in ticks)
+
+
+def test_a_refusal_in_a_closed_loop_names_the_instance(fmus):
+    compiled = worker.FmuPool(runner.read_fmus(fmus), "compiled")
+    try:
+        for refuser in ("plant", "lqr"):
+            plant, lqr = compiled.acquire("plant"), compiled.acquire("lqr")
+            perturbation = demo.PERTURBATION
+            if refuser == "lqr":
+                lqr.fmu.setFloat64(lqr.variables.vrs(["r"]), [0.0])
+            else:
+                perturbation = [float("nan")] * len(demo.PERTURBATION)
+            with pytest.raises(forearm_master.FMICallException) as error:
+                worker.compiled_couple(forearm_master, plant, lqr, demo.DURATION, demo.STEP, perturbation, demo.RECORDED)
+            function = {"plant": "fmi3SetFloat64", "lqr": "fmi3ExitInitializationMode"}[refuser]
+            assert (error.value.instance, error.value.function) == (refuser, function)
+            assert str(error.value).startswith(f'{function} failed with status 3 (error). Instance "{refuser}" logged: ')
+            assert error.value.messages and all(status == 3 for status, _ in error.value.messages)
+            assert ("NaN" if refuser == "plant" else "r = 0") in str(error.value)
+            compiled.release(plant)
+            compiled.release(lqr)
+    finally:
+        compiled.close()
+
+
+def test_a_failed_rows_message_is_fmpys_under_either_master_when_the_fmus_log_nothing():
+    compiled = forearm_master.FMICallException('fmi3DoStep failed with status 3 (error). Instance "plant" logged no reason.')
+    compiled.function, compiled.status = "fmi3DoStep", 3
+    expected = "FMICallException: fmi3DoStep failed with status 3 (error)."
+    assert worker.failure_message(compiled, [], forearm_master) == expected
+    assert worker.failure_message(worker.FMICallException("fmi3DoStep", 3), [], None) == expected
+
+
+def test_lengths_that_do_not_match_raise_value_errors_naming_the_argument(fmus):
+    compiled = worker.FmuPool(runner.read_fmus(fmus), "compiled")
+    plant, lqr = compiled.acquire("plant"), compiled.acquire("lqr")
+    try:
+        two = plant.variables.vrs(["hand_mass", "gravity"])
+        for setter, value in (("setFloat64", 1.0), ("setInt64", 1), ("setBoolean", True)):
+            with pytest.raises(ValueError, match=f"fmi3S{setter[1:]}: vr has 2 value references, values has 1"):
+                getattr(plant.fmu, setter)(two, [value])
+        with pytest.raises(ValueError, match="^perturbation: 7 entries for the 8 of operating_point; one each$"):
+            worker.compiled_couple(forearm_master, plant, lqr, demo.DURATION, demo.STEP, demo.PERTURBATION[:-1], demo.RECORDED)
+        pv, lv = plant.variables, lqr.variables
+        arguments = dict(
+            duration=demo.DURATION, step=demo.STEP, perturbation=demo.PERTURBATION,
+            operating_point=lv.vrs(demo.OPERATING_POINT),
+            initialization=(pv.vrs(["initialization"])[0], pv.item("initialization", "explicit")),
+            initial=pv.vrs(demo.INITIAL), plant_outputs=pv.vrs(demo.SIGNALS),
+            controller_inputs=lv.vrs(demo.SIGNALS), controller_outputs=lv.vrs(demo.EXCITATIONS),
+            plant_inputs=pv.vrs(demo.EXCITATIONS), recorded=pv.vrs(demo.RECORDED),
+        )
+        for name, partner in (("initial", "operating_point"), ("controller_inputs", "plant_outputs"),
+                              ("plant_inputs", "controller_outputs")):
+            wrong = {**arguments, name: arguments[name][:-1]}
+            n = len(arguments[name])
+            with pytest.raises(ValueError, match=f"^{name}: {n - 1} entries for the {n} of {partner}; one each$"):
+                forearm_master.closed_loop(plant.fmu, lqr.fmu, **wrong)
+        # Refused before any FMI call: both instances are still in Instantiated.
+        rows = forearm_master.closed_loop(plant.fmu, lqr.fmu, **arguments)
+        assert rows.shape == (3001, 1 + len(demo.RECORDED) + len(demo.EXCITATIONS))
+    finally:
+        compiled.close()
+
+
+@pytest.mark.parametrize(
+    "duration, step, why",
+    [
+        (1.0, 0.0, r"duration = 1\.0 s, step = 0\.0 s: the step must be finite and > 0"),
+        (1.0, -1e-3, "the step must be finite and > 0"),
+        (1.0, float("inf"), r"step = inf s: the step must be finite and > 0"),
+        (1.0, float("nan"), "step = NaN s: the step must be finite and > 0"),
+        (float("inf"), 1e-3, "duration = inf s, .*the duration must be finite and >= 0"),
+        (-1.0, 1e-3, "the duration must be finite and >= 0"),
+        (1.0005, 1e-3, "the duration is not a whole number of steps"),
+        (1e300, 1.0, r"^duration = 1e300 s, step = 1\.0 s: more than 1e9 steps$"),
+    ],
+)
+def test_durations_and_steps_a_run_cannot_take_raise_value_errors(fmus, duration, step, why):
+    instance = forearm_master.Fmu(fmus["lqr"]).instantiate("lqr")
+    with pytest.raises(ValueError, match=why):
+        forearm_master.run(instance, recorded=[], duration=duration, step=step)
+    # Within the study loader's tolerance (1e-9 relative), as 3.0 s at 1e-3 s is.
+    assert forearm_master.run(instance, recorded=[0], duration=1.0 + 1e-12, step=1e-3).shape == (1001, 1)
+
+
+def test_rows_beyond_memory_raise_memory_error_before_any_call(fmus):
+    variables = Variables(read_model_description(str(fmus["plant"])))
+    instance = forearm_master.Fmu(fmus["plant"]).instantiate("plant")
+    # 1e9 steps of 20 000 values: 1.6e14 bytes, more than a 47-bit address space holds.
+    recorded = variables.vrs(["elbow.angle"]) * 20_000
+    with pytest.raises(MemoryError, match="^1000000001 rows of 20000 values"):
+        forearm_master.run(instance, recorded=recorded, duration=1e6, step=1e-3)
+    assert forearm_master.run(instance, recorded=recorded[:1], duration=0.01, step=1e-3).shape == (11, 1)
+
+
+class Stop(Exception):
+    """What the test's signal handler raises."""
+
+
+def test_a_signal_handlers_exception_stops_a_run(fmus):
+    variables = Variables(read_model_description(str(fmus["plant"])))
+    instance = forearm_master.Fmu(fmus["plant"]).instantiate("plant")
+    refused = []
+
+    def handler(signum, frame):
+        # Python code that runs during the run: the instance is the run's alone meanwhile.
+        try:
+            instance.getFloat64([0])
+        except RuntimeError as error:
+            refused.append(str(error))
+        raise Stop
+
+    duration = 2e4  # 2e7 steps, many seconds: the signal comes 0.1 s after the start
+    previous = signal.signal(signal.SIGUSR1, handler)
+    timer = threading.Timer(0.1, os.kill, (os.getpid(), signal.SIGUSR1))
+    try:
+        timer.start()
+        with pytest.raises(Stop):
+            forearm_master.run(instance, recorded=[], duration=duration, step=1e-3)
+    finally:
+        timer.cancel()
+        timer.join()
+        signal.signal(signal.SIGUSR1, previous)
+    assert refused == ["Already borrowed"]
+    # Stopped within the run, in Step Mode: the time is where it stopped; a reset serves again.
+    (t,) = instance.getFloat64(variables.vrs(["time"]))
+    assert 0.0 < t < duration
+    instance.reset()
+    assert forearm_master.run(instance, recorded=[0], duration=0.01, step=1e-3).shape == (11, 1)
+
+
+def test_the_module_loads_numpy_at_import_and_names_its_classes():
+    # numpy's API at import, not at the first array (where rust-numpy would panic on a failure).
+    code = "import sys, forearm_master; print('numpy' in sys.modules)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "True"
+    assert forearm_master.Fmu.__module__ == forearm_master.Instance.__module__ == "forearm_master"
+    assert "FMI 3" in forearm_master.__doc__

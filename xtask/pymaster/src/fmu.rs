@@ -8,6 +8,7 @@
 
 use fmi::fmi3::binding::{self, Fmi3Binding};
 use fmi::fmi3::schema::Fmi3ModelDescription;
+use fmi::schema::minimal::MinModelDescription;
 use fmi::schema::traits::{FmiInterfaceType, FmiModelDescription};
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -19,28 +20,55 @@ const WARNING: u32 = 1;
 
 #[derive(Debug)]
 pub enum Error {
-    /// An FMI function returned fmi3Discard, fmi3Error or fmi3Fatal.
-    Call { function: &'static str, status: u32 },
+    /// An FMI function returned fmi3Discard, fmi3Error or fmi3Fatal: which, on which instance,
+    /// and the messages of status Discard or worse the FMU logged during the call.
+    Call {
+        function: &'static str,
+        status: u32,
+        instance: String,
+        reasons: Vec<(u32, String)>,
+    },
     /// The FMU could not be loaded or instantiated.
     Load(String),
     /// An argument the master refuses before calling the FMU.
     Argument(String),
+    /// The recorded rows need more memory than the allocator gives.
+    Memory(String),
+    /// A Python signal handler raised during a run (the caller holds its exception).
+    Interrupted,
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
         match self {
-            // fmpy's wording (fmpy.fmi1.FMICallException), so that a failed run reads the same.
-            Error::Call { function, status } => {
+            // fmpy's sentence (fmpy.fmi1.FMICallException) first, then the instance and why.
+            Error::Call {
+                function,
+                status,
+                instance,
+                reasons,
+            } => {
                 let label = match status {
                     2 => "discard",
                     3 => "error",
                     4 => "fatal",
                     _ => "illegal return code",
                 };
-                write!(f, "{function} failed with status {status} ({label}).")
+                write!(
+                    f,
+                    "{function} failed with status {status} ({label}). Instance {instance:?} "
+                )?;
+                if reasons.is_empty() {
+                    f.write_str("logged no reason.")
+                } else {
+                    let said: Vec<&str> = reasons.iter().map(|(_, m)| m.as_str()).collect();
+                    write!(f, "logged: {}", said.join("; "))
+                }
             }
-            Error::Load(message) | Error::Argument(message) => f.write_str(message),
+            Error::Load(message) | Error::Argument(message) | Error::Memory(message) => {
+                f.write_str(message)
+            }
+            Error::Interrupted => f.write_str("interrupted by a signal"),
         }
     }
 }
@@ -89,8 +117,21 @@ impl Fmu {
             Folder::Unpacked(dir)
         };
         let root = std::path::absolute(folder.path()).map_err(|e| problem(&e))?;
-        let xml = std::fs::read_to_string(root.join("modelDescription.xml"))
-            .map_err(|e| problem(&format!("modelDescription.xml: {e}")))?;
+        let xml = match std::fs::read_to_string(root.join("modelDescription.xml")) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(problem(&"not an FMU: no modelDescription.xml"));
+            }
+            read => read.map_err(|e| problem(&format!("modelDescription.xml: {e}")))?,
+        };
+        // The version first: an FMI 2 description read as FMI 3 fails on a field it lacks.
+        let version = MinModelDescription::deserialize(&xml)
+            .map_err(|e| problem(&format!("modelDescription.xml: {e}")))?
+            .fmi_version;
+        if !version.starts_with("3.") {
+            return Err(problem(&format!(
+                "an FMI {version} FMU; forearm_master loads FMI 3.0 only"
+            )));
+        }
         let description = Fmi3ModelDescription::deserialize(&xml)
             .map_err(|e| problem(&format!("modelDescription.xml: {e}")))?;
         let model_identifier = description
@@ -200,6 +241,8 @@ unsafe extern "C" fn log_message(
 /// A co-simulation instance. Every FMI call takes `&mut self`: one thread at a time.
 pub struct Instance {
     fmu: Arc<Fmu>,
+    /// The instance name, for the errors.
+    name: String,
     /// Null once freed.
     ptr: binding::fmi3Instance,
     /// The callback's environment, freed after the instance (hence a raw pointer, not a Box
@@ -236,7 +279,12 @@ impl Instance {
                 None,
             )
         };
-        let instance = Self { fmu, ptr, messages };
+        let instance = Self {
+            fmu,
+            name: name.to_owned(),
+            ptr,
+            messages,
+        };
         if ptr.is_null() {
             let said: Vec<String> = instance.messages().into_iter().map(|(_, m)| m).collect();
             return Err(Error::Load(format!(
@@ -251,45 +299,70 @@ impl Instance {
 
     /// The messages logged since the last [`Instance::clear_messages`].
     pub fn messages(&self) -> Vec<(u32, String)> {
-        // SAFETY: `messages` is valid until drop.
-        let messages = unsafe { &*self.messages };
-        messages
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .clone()
+        self.logged().clone()
     }
 
     pub fn clear_messages(&mut self) {
-        // SAFETY: as in `messages`.
-        let messages = unsafe { &*self.messages };
-        messages
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .clear();
+        self.logged().clear();
     }
 
-    /// The instance, or an error once it is freed.
-    fn live(&self, function: &'static str) -> Result<binding::fmi3Instance, Error> {
+    fn logged(&self) -> std::sync::MutexGuard<'_, Vec<(u32, String)>> {
+        // SAFETY: `messages` is valid until drop.
+        let messages = unsafe { &*self.messages };
+        messages.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// Before a call of `function`: the instance, or an error once it is freed, and how
+    /// many messages it has logged so far.
+    fn live(&self, function: &'static str) -> Result<(binding::fmi3Instance, usize), Error> {
         if self.ptr.is_null() {
             Err(Error::Argument(format!(
-                "{function}: the {} instance was freed",
-                self.fmu.model_identifier
+                "{function}: the {} instance {:?} was freed",
+                self.fmu.model_identifier, self.name
             )))
         } else {
-            Ok(self.ptr)
+            Ok((self.ptr, self.logged().len()))
         }
     }
 
-    fn status(function: &'static str, status: binding::fmi3Status) -> Result<(), Error> {
-        if status > WARNING {
-            Err(Error::Call { function, status })
-        } else {
+    /// After the call: an error for a status above fmi3Warning, with the messages of status
+    /// Discard or worse logged since `before`.
+    fn check(
+        &self,
+        function: &'static str,
+        status: binding::fmi3Status,
+        before: usize,
+    ) -> Result<(), Error> {
+        if status <= WARNING {
+            return Ok(());
+        }
+        let reasons = self.logged()[before..]
+            .iter()
+            .filter(|(status, _)| *status > WARNING)
+            .cloned()
+            .collect();
+        Err(Error::Call {
+            function,
+            status,
+            instance: self.name.clone(),
+            reasons,
+        })
+    }
+
+    /// An error unless a setter gets one value per value reference.
+    fn one_each(function: &'static str, vrs: usize, values: usize) -> Result<(), Error> {
+        if vrs == values {
             Ok(())
+        } else {
+            Err(Error::Argument(format!(
+                "{function}: vr has {vrs} value references, values has {values}: one value each"
+            )))
         }
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
-        let ptr = self.live("fmi3SetFloat64")?;
+        Self::one_each("fmi3SetFloat64", vrs.len(), values.len())?;
+        let (ptr, before) = self.live("fmi3SetFloat64")?;
         // SAFETY: each pointer with its length; the FMU reads no further.
         let status = unsafe {
             self.fmu.binding.fmi3SetFloat64(
@@ -300,11 +373,11 @@ impl Instance {
                 values.len(),
             )
         };
-        Self::status("fmi3SetFloat64", status)
+        self.check("fmi3SetFloat64", status, before)
     }
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
-        let ptr = self.live("fmi3GetFloat64")?;
+        let (ptr, before) = self.live("fmi3GetFloat64")?;
         // SAFETY: each pointer with its length; the FMU writes no further.
         let status = unsafe {
             self.fmu.binding.fmi3GetFloat64(
@@ -315,11 +388,12 @@ impl Instance {
                 values.len(),
             )
         };
-        Self::status("fmi3GetFloat64", status)
+        self.check("fmi3GetFloat64", status, before)
     }
 
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), Error> {
-        let ptr = self.live("fmi3SetInt64")?;
+        Self::one_each("fmi3SetInt64", vrs.len(), values.len())?;
+        let (ptr, before) = self.live("fmi3SetInt64")?;
         // SAFETY: as in `set_float64`.
         let status = unsafe {
             self.fmu.binding.fmi3SetInt64(
@@ -330,11 +404,11 @@ impl Instance {
                 values.len(),
             )
         };
-        Self::status("fmi3SetInt64", status)
+        self.check("fmi3SetInt64", status, before)
     }
 
     pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> Result<(), Error> {
-        let ptr = self.live("fmi3GetInt64")?;
+        let (ptr, before) = self.live("fmi3GetInt64")?;
         // SAFETY: as in `get_float64`.
         let status = unsafe {
             self.fmu.binding.fmi3GetInt64(
@@ -345,11 +419,12 @@ impl Instance {
                 values.len(),
             )
         };
-        Self::status("fmi3GetInt64", status)
+        self.check("fmi3GetInt64", status, before)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
-        let ptr = self.live("fmi3SetBoolean")?;
+        Self::one_each("fmi3SetBoolean", vrs.len(), values.len())?;
+        let (ptr, before) = self.live("fmi3SetBoolean")?;
         // SAFETY: as in `set_float64` (fmi3Boolean is C's bool, Rust's bool).
         let status = unsafe {
             self.fmu.binding.fmi3SetBoolean(
@@ -360,11 +435,11 @@ impl Instance {
                 values.len(),
             )
         };
-        Self::status("fmi3SetBoolean", status)
+        self.check("fmi3SetBoolean", status, before)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Error> {
-        let ptr = self.live("fmi3GetBoolean")?;
+        let (ptr, before) = self.live("fmi3GetBoolean")?;
         // SAFETY: as in `get_float64`.
         let status = unsafe {
             self.fmu.binding.fmi3GetBoolean(
@@ -375,7 +450,7 @@ impl Instance {
                 values.len(),
             )
         };
-        Self::status("fmi3GetBoolean", status)
+        self.check("fmi3GetBoolean", status, before)
     }
 
     pub fn enter_initialization_mode(
@@ -384,7 +459,7 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), Error> {
-        let ptr = self.live("fmi3EnterInitializationMode")?;
+        let (ptr, before) = self.live("fmi3EnterInitializationMode")?;
         // SAFETY: plain values.
         let status = unsafe {
             self.fmu.binding.fmi3EnterInitializationMode(
@@ -396,20 +471,20 @@ impl Instance {
                 stop_time.unwrap_or(0.0),
             )
         };
-        Self::status("fmi3EnterInitializationMode", status)
+        self.check("fmi3EnterInitializationMode", status, before)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        let ptr = self.live("fmi3ExitInitializationMode")?;
+        let (ptr, before) = self.live("fmi3ExitInitializationMode")?;
         // SAFETY: the instance is live.
         let status = unsafe { self.fmu.binding.fmi3ExitInitializationMode(ptr) };
-        Self::status("fmi3ExitInitializationMode", status)
+        self.check("fmi3ExitInitializationMode", status, before)
     }
 
     /// fmi3DoStep from `t` by `step` (noSetFMUStatePriorToCurrentPoint = true, as fmpy's
     /// default): (eventHandlingNeeded, terminateSimulation, earlyReturn, lastSuccessfulTime).
     pub fn do_step(&mut self, t: f64, step: f64) -> Result<(bool, bool, bool, f64), Error> {
-        let ptr = self.live("fmi3DoStep")?;
+        let (ptr, before) = self.live("fmi3DoStep")?;
         let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
         // SAFETY: the out-pointers are locals that outlive the call.
         let status = unsafe {
@@ -424,22 +499,22 @@ impl Instance {
                 &mut reached,
             )
         };
-        Self::status("fmi3DoStep", status)?;
+        self.check("fmi3DoStep", status, before)?;
         Ok((event, terminate, early, reached))
     }
 
     pub fn reset(&mut self) -> Result<(), Error> {
-        let ptr = self.live("fmi3Reset")?;
+        let (ptr, before) = self.live("fmi3Reset")?;
         // SAFETY: the instance is live.
         let status = unsafe { self.fmu.binding.fmi3Reset(ptr) };
-        Self::status("fmi3Reset", status)
+        self.check("fmi3Reset", status, before)
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {
-        let ptr = self.live("fmi3Terminate")?;
+        let (ptr, before) = self.live("fmi3Terminate")?;
         // SAFETY: the instance is live.
         let status = unsafe { self.fmu.binding.fmi3Terminate(ptr) };
-        Self::status("fmi3Terminate", status)
+        self.check("fmi3Terminate", status, before)
     }
 
     /// fmi3FreeInstance; later calls fail (a second free does nothing).

@@ -13,16 +13,18 @@
 //! studies make, under the same names, and keep the messages the FMU logged (`messages`).
 //! [`closed_loop`] and [`run`] are the studies' two runs (src/master.rs), with the GIL
 //! released; they return the recorded values as a 2-D numpy array, a row per communication
-//! point. A call the FMU refuses raises `FMICallException` with fmpy's message; the FMU's
-//! own messages, which say why, are in `messages`.
+//! point. A call the FMU refuses raises `FMICallException`: fmpy's sentence, the instance and
+//! what the FMU logged during the call, and fmpy's `function` and `status` attributes; the
+//! instance's `messages` keep every message. The runs call Python's signal handlers every
+//! 10 000 steps (Ctrl-C stops them) and after they end. One thread at a time per instance.
 
 mod fmu;
 mod master;
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::create_exception;
-use pyo3::exceptions::{PyException, PyOSError, PyValueError};
+use pyo3::exceptions::{PyException, PyMemoryError, PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -31,19 +33,68 @@ create_exception!(
     forearm_master,
     FMICallException,
     PyException,
-    "An FMI call returned fmi3Discard, fmi3Error or fmi3Fatal (worded as fmpy's)."
+    "An FMI call returned fmi3Discard, fmi3Error or fmi3Fatal: fmpy's sentence, the instance \
+     and the FMU's reasons. Attributes: function and status (as fmpy's), instance (its name), \
+     messages (the (status, text) pairs of status Discard or worse logged during the call)."
 );
 
 fn to_python(error: fmu::Error) -> PyErr {
-    match &error {
-        fmu::Error::Call { .. } => FMICallException::new_err(error.to_string()),
-        fmu::Error::Load(_) => PyOSError::new_err(error.to_string()),
-        fmu::Error::Argument(_) => PyValueError::new_err(error.to_string()),
+    let text = error.to_string();
+    match error {
+        fmu::Error::Call {
+            function,
+            status,
+            instance,
+            reasons,
+        } => Python::attach(|py| {
+            let raised = FMICallException::new_err(text);
+            let value = raised.value(py);
+            let attributes = value
+                .setattr("function", function)
+                .and_then(|()| value.setattr("status", status))
+                .and_then(|()| value.setattr("instance", instance))
+                .and_then(|()| value.setattr("messages", reasons));
+            match attributes {
+                Ok(()) => raised,
+                Err(failed) => failed,
+            }
+        }),
+        fmu::Error::Load(_) => PyOSError::new_err(text),
+        fmu::Error::Argument(_) => PyValueError::new_err(text),
+        fmu::Error::Memory(_) => PyMemoryError::new_err(text),
+        fmu::Error::Interrupted => PyRuntimeError::new_err(text),
+    }
+}
+
+/// Runs `work` with the GIL released, handing it a check that re-attaches and runs Python's
+/// signal handlers: an exception a handler raises (KeyboardInterrupt) stops the work and is
+/// raised, as is one from a signal that came after the work's last check.
+fn detached<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce(&mut dyn FnMut() -> Result<(), fmu::Error>) -> Result<T, fmu::Error> + Send,
+) -> PyResult<T> {
+    let mut raised = None;
+    let done = py.detach(|| {
+        let mut signals = || {
+            Python::attach(|py| py.check_signals()).map_err(|e| {
+                raised = Some(e);
+                fmu::Error::Interrupted
+            })
+        };
+        work(&mut signals)
+    });
+    match (done, raised) {
+        (Err(fmu::Error::Interrupted), Some(raised)) => Err(raised),
+        (done, _) => {
+            let value = done.map_err(to_python)?;
+            py.check_signals()?;
+            Ok(value)
+        }
     }
 }
 
 /// An FMI 3 co-simulation FMU, unpacked and its library loaded once for all its instances.
-#[pyclass(name = "Fmu", frozen)]
+#[pyclass(name = "Fmu", module = "forearm_master", frozen)]
 struct PyFmu(Arc<fmu::Fmu>);
 
 #[pymethods]
@@ -76,8 +127,9 @@ impl PyFmu {
     }
 }
 
-/// A co-simulation instance; its methods take fmpy's `FMU3Slave` names and arguments.
-#[pyclass(name = "Instance")]
+/// A co-simulation instance; its methods take fmpy's `FMU3Slave` names and arguments. One
+/// thread at a time: a call from a second thread during a run raises RuntimeError.
+#[pyclass(name = "Instance", module = "forearm_master")]
 struct PyInstance(fmu::Instance);
 
 #[pymethods]
@@ -151,7 +203,7 @@ impl PyInstance {
     #[pyo3(name = "doStep")]
     fn do_step(&mut self, py: Python<'_>, t: f64, step: f64) -> PyResult<(bool, bool, bool, f64)> {
         let instance = &mut self.0;
-        py.detach(|| instance.do_step(t, step)).map_err(to_python)
+        detached(py, |_| instance.do_step(t, step))
     }
 
     fn reset(&mut self) -> PyResult<()> {
@@ -212,9 +264,9 @@ fn closed_loop<'py>(
     };
     let width = 1 + coupling.recorded.len() + coupling.controller_outputs.len();
     let (plant, controller) = (&mut plant.0, &mut controller.0);
-    let rows = py
-        .detach(|| master::closed_loop(plant, controller, &coupling, duration, step))
-        .map_err(to_python)?;
+    let rows = detached(py, |signals| {
+        master::closed_loop(plant, controller, &coupling, duration, step, signals)
+    })?;
     rows_array(py, rows, width)
 }
 
@@ -231,14 +283,25 @@ fn run<'py>(
     step: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let instance = &mut instance.0;
-    let rows = py
-        .detach(|| master::run(instance, &recorded, duration, step))
-        .map_err(to_python)?;
+    let rows = detached(py, |signals| {
+        master::run(instance, &recorded, duration, step, signals)
+    })?;
     rows_array(py, rows, recorded.len())
 }
 
+/// A compiled FMI 3 co-simulation master for the forearm FMUs (xtask/pymaster, docs/sweeps.md).
+///
+/// Fmu(path) loads a .fmu or an unpacked FMU once; Fmu.instantiate(name) makes an Instance,
+/// whose calls have fmpy's FMU3Slave names (setFloat64, doStep, ...) and which keeps the
+/// messages the FMU logged. closed_loop(plant, controller, ...) and run(instance, ...) run a
+/// whole closed loop or single-FMU run with the GIL released and return the recorded rows as
+/// a numpy array. A refused call raises FMICallException.
 #[pymodule]
 fn forearm_master(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // numpy's C API now, at import, where a failure is an ImportError: rust-numpy loads it at
+    // the first array otherwise, and panics if it fails there (a pending Ctrl-C).
+    m.py().import("numpy")?;
+    PyArray1::<f64>::zeros(m.py(), 0, false);
     m.add_class::<PyFmu>()?;
     m.add_class::<PyInstance>()?;
     m.add_function(wrap_pyfunction!(closed_loop, m)?)?;

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from distributed import WorkerPlugin, get_worker
 from fmpy import read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Slave
 
 import demo
@@ -196,9 +197,7 @@ class FmuPool:
             row.update(_simulate(plan, slaves, self.compiled))
             row.update(status="ok", message="")
         except Exception as error:
-            reasons = [m for s in slaves.values() for status, m in s.messages if status >= DISCARD]
-            message = "; ".join(reasons) or f"{type(error).__name__}: {error}"
-            row.update(status="failed", message=message)
+            row.update(status="failed", message=failure_message(error, slaves.values(), self.compiled))
         row["warnings"] = "; ".join(m for s in slaves.values() for status, m in s.messages if status == WARNING)
         for slave in slaves.values():
             self.release(slave)
@@ -207,6 +206,19 @@ class FmuPool:
         row["seconds"] = time.perf_counter() - start
         row["worker"] = worker
         return row
+
+
+def failure_message(error: Exception, slaves, compiled=None) -> str:
+    """A failed run's message: the reasons (status Discard or worse) the FMUs logged, else the
+    exception; a refused call as fmpy words it under either master (``compiled`` is
+    forearm_master, whose FMICallException also names the instance and the reasons), so that
+    the rows are the same."""
+    reasons = [m for s in slaves for status, m in s.messages if status >= DISCARD]
+    if reasons:
+        return "; ".join(reasons)
+    if compiled is not None and isinstance(error, compiled.FMICallException):
+        error = FMICallException(error.function, error.status)
+    return f"{type(error).__name__}: {error}"
 
 
 def _simulate(plan: dict, slaves: dict[str, Slave], compiled=None) -> dict:
