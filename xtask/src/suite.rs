@@ -77,7 +77,13 @@ pub fn run() -> Result<(), String> {
         ],
     )?;
     let python = python_env()?;
-    step(&python, &["-m", "pytest", "tests/python", "-q"])?;
+    // tests/python/test_compiled_master.py fails rather than skips without the module.
+    run_command(
+        Command::new(&python)
+            .args(["-m", "pytest", "tests/python", "-q"])
+            .env("FOREARM_MASTER_REQUIRED", "1"),
+        false,
+    )?;
     fuzz(&cargo)?;
     // The distributable FMUs: every platform built and checked as files, then the closed
     // loop run where this machine can (Windows under wine, aarch64 Linux under qemu-user).
@@ -151,14 +157,18 @@ pub fn python_env() -> Result<String, String> {
 const COMPILED_MASTER: &str = "xtask/pymaster";
 
 /// Builds `forearm_master` (xtask/pymaster) into `venv` with its maturin (from the
-/// requirements), `maturin develop --release`, unless the venv's stamp holds the fingerprint
-/// of the crate's files and the lock file as they are: a cheap check, and a rebuild whenever
-/// the crate or its dependencies change. Maturin's output goes to standard error.
+/// requirements), `maturin develop --release`, unless the module is installed there and the
+/// venv's stamp holds the fingerprint of the crate's files, the workspace's Cargo.toml and
+/// Cargo.lock and the compiler's version as they are: a cheap check, and a rebuild whenever
+/// the crate, its dependencies, the build profile or the toolchain change. Maturin's output
+/// goes to standard error.
 fn compiled_master(venv: &Path) -> Result<(), String> {
     let root = root();
     let stamp = venv.join("forearm_master.installed");
-    let fingerprint = fingerprint(&root.join(COMPILED_MASTER), &root.join("Cargo.lock"))?;
-    if fs::read_to_string(&stamp).ok().as_deref() == Some(fingerprint.as_str()) {
+    let files = [root.join("Cargo.toml"), root.join("Cargo.lock")];
+    let fingerprint = fingerprint(&root.join(COMPILED_MASTER), &files, &rustc_version()?)?;
+    let fresh = fs::read_to_string(&stamp).ok().as_deref() == Some(fingerprint.as_str());
+    if fresh && installed(venv, "forearm_master") {
         return Ok(());
     }
     let manifest = root.join(COMPILED_MASTER).join("Cargo.toml");
@@ -172,12 +182,41 @@ fn compiled_master(venv: &Path) -> Result<(), String> {
     fs::write(&stamp, fingerprint).map_err(|e| format!("{}: {e}", stamp.display()))
 }
 
-/// A hash of the files under `dir` (paths and contents, in path order) and of `lock`, as
-/// hex. std's SipHash with its fixed keys: stable for one toolchain, and a stamp it does not
-/// match only costs a rebuild.
-fn fingerprint(dir: &Path, lock: &Path) -> Result<String, String> {
+/// Whether the package `package` (a folder with an `__init__.py`) is in a site-packages of
+/// `venv`: gone after a `pip uninstall`, whatever the stamp says.
+fn installed(venv: &Path, package: &str) -> bool {
+    let Ok(versions) = fs::read_dir(venv.join("lib")) else {
+        return false;
+    };
+    versions.flatten().any(|version| {
+        version
+            .path()
+            .join("site-packages")
+            .join(package)
+            .join("__init__.py")
+            .is_file()
+    })
+}
+
+/// `rustc -vV` of the compiler cargo runs (`RUSTC`, else `rustc` on the PATH).
+fn rustc_version() -> Result<String, String> {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = Command::new(&rustc)
+        .arg("-vV")
+        .output()
+        .map_err(|e| format!("{rustc} -vV: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("{rustc} -vV failed ({})", out.status));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// A hash of the files under `dir` (paths and contents, in path order), of `extra_files` and
+/// of `extra`, as hex. std's SipHash with its fixed keys: stable for one toolchain, and a
+/// stamp it does not match only costs a rebuild.
+fn fingerprint(dir: &Path, extra_files: &[PathBuf], extra: &str) -> Result<String, String> {
     use std::hash::{DefaultHasher, Hash, Hasher};
-    let mut files = vec![lock.to_path_buf()];
+    let mut files = extra_files.to_vec();
     let mut folders = vec![dir.to_path_buf()];
     while let Some(folder) = folders.pop() {
         for entry in fs::read_dir(&folder).map_err(|e| format!("{}: {e}", folder.display()))? {
@@ -193,6 +232,7 @@ fn fingerprint(dir: &Path, lock: &Path) -> Result<String, String> {
     }
     files.sort();
     let mut hasher = DefaultHasher::new();
+    extra.hash(&mut hasher);
     for file in &files {
         file.hash(&mut hasher);
         fs::read(file)
@@ -244,26 +284,48 @@ fn path_string(path: &Path) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::fingerprint;
+    use super::{fingerprint, installed};
     use std::fs;
 
     #[test]
-    fn the_fingerprint_changes_with_a_file_and_only_then() {
+    fn the_fingerprint_changes_with_a_file_or_the_compiler_and_only_then() {
         let dir = std::env::temp_dir().join(format!("xtask-fingerprint-{}", std::process::id()));
         let nested = dir.join("crate/src");
         fs::create_dir_all(&nested).unwrap();
-        let (lock, source) = (dir.join("Cargo.lock"), nested.join("lib.rs"));
+        let (manifest, lock) = (dir.join("Cargo.toml"), dir.join("Cargo.lock"));
+        let source = nested.join("lib.rs");
+        fs::write(&manifest, "[workspace]").unwrap();
         fs::write(&lock, "lock").unwrap();
         fs::write(&source, "fn a() {}").unwrap();
-        let first = fingerprint(&dir.join("crate"), &lock).unwrap();
-        assert_eq!(fingerprint(&dir.join("crate"), &lock).unwrap(), first);
+        let files = [manifest.clone(), lock.clone()];
+        let print = |rustc: &str| fingerprint(&dir.join("crate"), &files, rustc).unwrap();
+        let first = print("rustc 1");
+        assert_eq!(print("rustc 1"), first);
+        let mut seen = vec![first];
         fs::write(&source, "fn b() {}").unwrap();
-        let edited = fingerprint(&dir.join("crate"), &lock).unwrap();
+        seen.push(print("rustc 1"));
         fs::write(&lock, "lock 2").unwrap();
-        let locked = fingerprint(&dir.join("crate"), &lock).unwrap();
+        seen.push(print("rustc 1"));
+        fs::write(&manifest, "[workspace] # profile").unwrap();
+        seen.push(print("rustc 1"));
         fs::write(nested.join("new.rs"), "").unwrap();
-        let added = fingerprint(&dir.join("crate"), &lock).unwrap();
+        seen.push(print("rustc 1"));
+        seen.push(print("rustc 2"));
         fs::remove_dir_all(&dir).unwrap();
-        assert!(first != edited && edited != locked && locked != added);
+        let distinct: std::collections::HashSet<_> = seen.iter().collect();
+        assert_eq!(distinct.len(), seen.len(), "{seen:?}");
+    }
+
+    #[test]
+    fn a_package_is_installed_while_its_folder_is_in_site_packages() {
+        let venv = std::env::temp_dir().join(format!("xtask-installed-{}", std::process::id()));
+        let package = venv.join("lib/python3.11/site-packages/forearm_master");
+        assert!(!installed(&venv, "forearm_master"));
+        fs::create_dir_all(&package).unwrap();
+        assert!(!installed(&venv, "forearm_master"), "no __init__.py yet");
+        fs::write(package.join("__init__.py"), "").unwrap();
+        let found = installed(&venv, "forearm_master");
+        fs::remove_dir_all(&venv).unwrap();
+        assert!(found);
     }
 }
