@@ -6,7 +6,9 @@ use crate::formulation::{
     ForceVelocity, ForearmSystem, Formulation, FormulationKind, Full, Inputs, LengthVelocity,
     PhysicalState, activation_rates,
 };
-use crate::integrator::{IntegrationError, Integrator, Mode, OdeSystem, Segment, Settings};
+use crate::integrator::{
+    IntegrationError, Integrator, Landing, Mode, OdeSystem, Segment, Settings,
+};
 use crate::params::{InvalidValue, Params, check_excitation};
 use crate::sensors::{OutputMatrix, output_matrix, signals};
 use crate::tendon;
@@ -20,6 +22,8 @@ pub struct Tolerances {
     pub atol: f64,
     /// Steps allowed in one call of [`Plant::advance_to`]: bounds the time a call can take.
     pub max_steps_per_call: u64,
+    /// How a step that lands on a communication point is taken.
+    pub landing: Landing,
 }
 
 impl Default for Tolerances {
@@ -28,6 +32,7 @@ impl Default for Tolerances {
             rtol: 1e-6,
             atol: 1e-8,
             max_steps_per_call: 200_000,
+            landing: Landing::default(),
         }
     }
 }
@@ -228,6 +233,7 @@ impl<const N: usize, F: Formulation<N, M>, const M: usize, const S: usize> Plant
             rtol: tolerances.rtol,
             atol: nominal.map(|n| n * tolerances.atol),
             max_steps_per_call: tolerances.max_steps_per_call,
+            landing: tolerances.landing,
             ..Settings::default()
         };
         let formulation = F::default();

@@ -2,6 +2,10 @@
 //!
 //! - Error per step against `atol_i + rtol·|x_i|` in an RMS norm, PI step-size control
 //!   (Hairer, Nørsett & Wanner, *Solving ODEs I*, II.4 and IV.2), the FSAL stage reused.
+//! - A call that lands on its end in one step, shorter than the step the tolerance allows (a
+//!   closed loop's 1 ms doStep against about 2.5 ms), first tries the cheaper
+//!   Bogacki–Shampine 3(2) pair ([`bogacki_shampine`]), and takes the Dormand–Prince step
+//!   when that pair's estimate fails.
 //! - Lands exactly on every requested end time and resumes there with the step size it had
 //!   ([`Integrator::advance_to`]), or steps on past it and answers from the dense output
 //!   ([`Integrator::advance_interpolating`]: small communication steps, unchanged inputs).
@@ -22,6 +26,8 @@
 //! locate events through callbacks that do not fit a copyable, resumable FMU state.
 
 use thiserror::Error;
+
+mod bogacki_shampine;
 
 /// A system's discrete mode: one bit per switch (the slack tendons of the forearm).
 pub type Mode = u32;
@@ -50,6 +56,20 @@ pub struct Settings<const N: usize> {
     pub max_step: f64,
     /// Steps (accepted and rejected) allowed in one call of [`Integrator::advance_to`].
     pub max_steps_per_call: u64,
+    /// How a step that ends on a requested time is taken.
+    pub landing: Landing,
+}
+
+/// The method of a landing step: the step of [`Integrator::advance_to`] that ends exactly on
+/// the requested time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Landing {
+    /// Bogacki–Shampine 3(2) first (three evaluations) when the call is one landing step,
+    /// Dormand–Prince when its estimate fails.
+    #[default]
+    ThirdOrderFirst,
+    /// Dormand–Prince alone (six evaluations), as every other step: for comparison.
+    DormandPrince,
 }
 
 impl<const N: usize> Default for Settings<N> {
@@ -60,6 +80,7 @@ impl<const N: usize> Default for Settings<N> {
             min_step: 1e-12,
             max_step: f64::INFINITY,
             max_steps_per_call: 1_000_000,
+            landing: Landing::default(),
         }
     }
 }
@@ -106,11 +127,38 @@ pub struct Segment<const N: usize> {
     h: f64,
     x0: [f64; N],
     x1: [f64; N],
-    /// The stages k1, k3 … k7 (k2 has no weight in the interpolant).
+    /// The stages k1, k3 … k7 (k2 has no weight in the interpolant); of a Bogacki–Shampine
+    /// step only k1 and its last stage, in the places of k1 and k7.
     stages: [[f64; N]; 6],
+    /// A Bogacki–Shampine step: the cubic Hermite interpolant instead of Shampine's.
+    cubic: bool,
 }
 
 impl<const N: usize> Segment<N> {
+    /// A step from `t` of size `h` with the cubic Hermite interpolant of its ends' states and
+    /// derivatives.
+    fn hermite(
+        t: f64,
+        h: f64,
+        mode: Mode,
+        x0: &[f64; N],
+        x1: &[f64; N],
+        f0: &[f64; N],
+        f1: &[f64; N],
+    ) -> Self {
+        let zero = [0.0; N];
+        Self {
+            t0: t,
+            t1: t + h,
+            mode,
+            h,
+            x0: *x0,
+            x1: *x1,
+            stages: [*f0, zero, zero, zero, zero, *f1],
+            cubic: true,
+        }
+    }
+
     /// The state at the end of the step, t1.
     pub fn end(&self) -> &[f64; N] {
         &self.x1
@@ -128,8 +176,12 @@ impl<const N: usize> Segment<N> {
             let r2 = self.x1[i] - x[i];
             let r3 = hk * k1[i] - r2;
             let r4 = r2 - hk * k7[i] - r3;
-            let r5 =
-                hk * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+            // Without the quartic term this is the cubic Hermite interpolant.
+            let r5 = if self.cubic {
+                0.0
+            } else {
+                hk * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])
+            };
             x[i] + s * (r2 + s1 * (r3 + s * (r4 + s1 * r5)))
         })
     }
@@ -243,7 +295,8 @@ struct Trial<const N: usize> {
     error: f64,
     segment: Segment<N>,
     last_stage: [f64; N],
-    stability_product: f64,
+    /// h·|λ| estimated by a Dormand–Prince step; None for a Bogacki–Shampine one.
+    stability_product: Option<f64>,
 }
 
 impl<const N: usize> Integrator<N> {
@@ -422,7 +475,15 @@ impl<const N: usize> Integrator<N> {
             let remaining = t_end - self.t;
             let landing = land && self.step * 1.01 >= remaining;
             let h = if landing { remaining } else { self.step };
-            let mut trial = match self.trial_step(system, h) {
+            // A call that is one landing step is a communication step shorter than the step the
+            // tolerance allows; a landing after other steps is the remainder of a longer span.
+            let short =
+                if landing && steps == 1 && self.settings.landing == Landing::ThirdOrderFirst {
+                    self.landing_trial(system, h)
+                } else {
+                    None
+                };
+            let mut trial = match short.map_or_else(|| self.trial_step(system, h), Some) {
                 Some(trial) if trial.error <= 1.0 => trial,
                 rejected => {
                     self.reject(rejected.map(|trial| trial.error), h)?;
@@ -435,13 +496,17 @@ impl<const N: usize> Integrator<N> {
                 continue;
             }
             self.stats.accepted += 1;
-            self.note_stability(trial.stability_product);
-            if !landing || h >= self.step {
-                let growth =
-                    (trial.error.powf(PI_ALPHA) / self.previous_error.powf(PI_BETA) / SAFETY)
-                        .clamp(1.0 / MAX_GROWTH, MAX_SHRINK);
-                self.previous_error = trial.error.max(1e-4);
-                self.step = (h / growth).min(self.settings.max_step);
+            // The step-size history is Dormand–Prince's own: a landing step shorter than the
+            // step it allows, or taken by the other pair, leaves it as it was.
+            if let Some(product) = trial.stability_product {
+                self.note_stability(product);
+                if !landing || h >= self.step {
+                    let growth =
+                        (trial.error.powf(PI_ALPHA) / self.previous_error.powf(PI_BETA) / SAFETY)
+                            .clamp(1.0 / MAX_GROWTH, MAX_SHRINK);
+                    self.previous_error = trial.error.max(1e-4);
+                    self.step = (h / growth).min(self.settings.max_step);
+                }
             }
             self.t = if landing { t_end } else { self.t + h };
             self.x = trial.x;
@@ -453,6 +518,21 @@ impl<const N: usize> Integrator<N> {
             self.keep_if_past(t_end, &trial.segment);
         }
         Ok(())
+    }
+
+    /// The landing step of size `h` by the Bogacki–Shampine pair, if its estimate meets the
+    /// tolerance; None sends the step to Dormand–Prince (its three evaluations are counted).
+    fn landing_trial<S: OdeSystem<N>>(&mut self, system: &S, h: f64) -> Option<Trial<N>> {
+        self.stats.evaluations += 3;
+        let at = (self.t, &self.x, self.mode);
+        let step = bogacki_shampine::step(system, &self.settings, at, &self.first_stage, h)?;
+        (step.error <= 1.0).then_some(Trial {
+            x: step.x,
+            error: step.error,
+            segment: step.segment,
+            last_stage: step.last_stage,
+            stability_product: None,
+        })
     }
 
     fn evaluate<S: OdeSystem<N>>(
@@ -525,9 +605,10 @@ impl<const N: usize> Integrator<N> {
                 x0: *x,
                 x1: x7,
                 stages: [*k1, k3, k4, k5, k6, k7],
+                cubic: false,
             },
             last_stage: k7,
-            stability_product,
+            stability_product: Some(stability_product),
         })
     }
 
@@ -663,7 +744,7 @@ impl<const N: usize> Integrator<N> {
 
     /// Bytes of [`Self::to_le_bytes`] without a step in progress (`AHEAD_LEN` more with
     /// one).
-    pub const ENCODED_LEN: usize = 8 * (3 * N + 13) + 5;
+    pub const ENCODED_LEN: usize = 8 * (3 * N + 13) + 6;
 
     /// The whole integrator as little-endian bytes (settings included).
     pub fn to_le_bytes(&self) -> Vec<u8> {
@@ -691,6 +772,10 @@ impl<const N: usize> Integrator<N> {
         }
         out.extend_from_slice(&self.mode.to_le_bytes());
         out.push(u8::from(self.first_stage_valid));
+        out.push(match self.settings.landing {
+            Landing::ThirdOrderFirst => 0,
+            Landing::DormandPrince => 1,
+        });
         if let Some(ahead) = &self.ahead {
             let segment = &ahead.segment;
             let mut f = |v: f64| out.extend_from_slice(&v.to_le_bytes());
@@ -747,10 +832,15 @@ impl<const N: usize> Integrator<N> {
             evaluations: u(),
             mode_switches: u(),
         };
-        let tail = &bytes[Self::ENCODED_LEN - 5..];
+        let tail = &bytes[Self::ENCODED_LEN - 6..];
         let first_stage_valid = match tail[4] {
             0 => false,
             1 => true,
+            _ => return None,
+        };
+        let landing = match tail[5] {
+            0 => Landing::ThirdOrderFirst,
+            1 => Landing::DormandPrince,
             _ => return None,
         };
         Some(Self {
@@ -763,6 +853,7 @@ impl<const N: usize> Integrator<N> {
                 min_step,
                 max_step,
                 max_steps_per_call,
+                landing,
             },
             step,
             previous_error,
@@ -798,6 +889,8 @@ impl<const N: usize> Integrator<N> {
             x0,
             x1,
             stages,
+            // A step runs past the requested time only when not landing: a Dormand–Prince one.
+            cubic: false,
         };
         let finite = [t, t0, t1, h]
             .iter()
@@ -1123,6 +1216,91 @@ mod tests {
         let [x, v] = *integrator.state();
         let energy = 9.81 * x + 0.5 * v * v;
         assert!((energy - 9.81).abs() < 1e-6 * 9.81, "energy {energy}");
+    }
+
+    /// 1000 landings of 1 ms on `system` from `x0`, with `landing`.
+    fn landing_every_ms<S: OdeSystem<N>, const N: usize>(
+        system: &S,
+        x0: [f64; N],
+        landing: Landing,
+    ) -> Integrator<N> {
+        let settings = Settings {
+            landing,
+            ..Settings::default()
+        };
+        let mut integrator = Integrator::new(0.0, x0, 0, settings);
+        for k in 1..=1000 {
+            integrator.restart();
+            integrator.advance_to(system, k as f64 * 1e-3).unwrap();
+        }
+        integrator
+    }
+
+    #[test]
+    fn landing_steps_take_the_third_order_pair_where_it_meets_the_tolerance() {
+        // exp(sin t) landed every 1 ms from a fresh first stage: the Bogacki–Shampine pair
+        // takes every step (three evaluations and the first stage), as accurately.
+        let third = landing_every_ms(&Exponential, [1.0], Landing::ThirdOrderFirst);
+        let fifth = landing_every_ms(&Exponential, [1.0], Landing::DormandPrince);
+        let exact = 1f64.sin().exp();
+        for integrator in [&third, &fifth] {
+            assert!((integrator.state()[0] - exact).abs() < 1e-7 * exact);
+            assert_eq!(integrator.stats().rejected, 0);
+        }
+        // One more: the first step size's probe.
+        assert_eq!(third.stats().evaluations, 1 + 1000 * (1 + 3));
+        assert_eq!(fifth.stats().evaluations, 1 + 1000 * (1 + 6));
+    }
+
+    /// x' = −3000 (x − sin t) + cos t: x = sin t + (x0 − 0) e^(−3000 t), h|λ| = 3 at 1 ms,
+    /// past the Bogacki–Shampine pair's stability limit (2.51) and inside Dormand–Prince's
+    /// (3.31).
+    struct MildlyStiff;
+    impl OdeSystem<1> for MildlyStiff {
+        fn derivative(&self, t: f64, x: &[f64; 1], _mode: Mode) -> [f64; 1] {
+            [-3000.0 * (x[0] - t.sin()) + t.cos()]
+        }
+    }
+
+    #[test]
+    fn a_landing_past_the_pairs_stability_limit_is_refused_not_taken_inaccurate() {
+        let third = landing_every_ms(&MildlyStiff, [0.0], Landing::ThirdOrderFirst);
+        let fifth = landing_every_ms(&MildlyStiff, [0.0], Landing::DormandPrince);
+        for integrator in [&third, &fifth] {
+            let error = (integrator.state()[0] - 1f64.sin()).abs();
+            // The tolerance is 8.5e-7 here; an unstable step taken would double the error at
+            // every step.
+            assert!(error < 1e-5, "error {error}, {:?}", integrator.stats());
+        }
+        // The unstable pair's growing error shows in its estimate and Dormand–Prince takes
+        // those landings over: more than the pair's three evaluations per landing.
+        assert!(
+            third.stats().evaluations > 1000 * (1 + 3),
+            "{:?}",
+            third.stats()
+        );
+    }
+
+    #[test]
+    fn a_switch_inside_a_third_order_landing_is_located() {
+        // The ball's free flight is quadratic in t, so the cubic interpolant of a
+        // Bogacki–Shampine landing is exact and the floor is found as from Dormand–Prince.
+        let mut integrator = Integrator::new(0.0, [1.0, 0.0], 0, Settings::default());
+        let mut switch_time = None;
+        for k in 1..=460 {
+            integrator.restart();
+            integrator
+                .advance_observed(&Bouncer, k as f64 * 1e-3, |segment| {
+                    if switch_time.is_none() && segment.eval(segment.t1)[0] <= 1e-9 {
+                        switch_time = Some(segment.t1);
+                    }
+                })
+                .unwrap();
+        }
+        let impact = (2.0 / 9.81_f64).sqrt();
+        assert!((switch_time.unwrap() - impact).abs() < 1e-9);
+        assert_eq!(integrator.stats().mode_switches, 1);
+        assert_eq!(integrator.mode(), 1);
     }
 
     struct Blowup;
