@@ -257,6 +257,12 @@ const MAX_SHRINK: f64 = 5.0;
 const STIFF_PRODUCT: f64 = 3.25;
 /// Consecutive stability-limited steps that make the system count as stiff.
 const STIFF_COUNT: u32 = 15;
+/// The Bogacki–Shampine landing is taken when its estimate is within this fraction of the
+/// tolerance. Dormand–Prince's 1 ms landing errs far below the tolerance, and the FMU's global
+/// error is set by that; at 1 the pair's local errors, near the tolerance, added up to 10³
+/// tolerances over 3 s of the forearm at low activation (measured by `cargo xtask bench`),
+/// at 0.1 to what Dormand–Prince gives.
+const LANDING_ACCEPTANCE: f64 = 0.1;
 
 /// The state of an integration: time, state, mode, step-size history and counters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -269,6 +275,9 @@ pub struct Integrator<const N: usize> {
     step: f64,
     /// The last accepted error norm, for the PI controller.
     previous_error: f64,
+    /// The last Bogacki–Shampine landing's error norm, halved at each landing that skipped
+    /// the pair: predicts whether the next one passes.
+    landing_estimate: f64,
     /// f(t, x) in `mode`, valid when `first_stage_valid`.
     first_stage: [f64; N],
     first_stage_valid: bool,
@@ -309,6 +318,7 @@ impl<const N: usize> Integrator<N> {
             settings,
             step: 0.0,
             previous_error: 1e-4,
+            landing_estimate: 0.0,
             first_stage: [0.0; N],
             first_stage_valid: false,
             stiff_steps: 0,
@@ -477,12 +487,11 @@ impl<const N: usize> Integrator<N> {
             let h = if landing { remaining } else { self.step };
             // A call that is one landing step is a communication step shorter than the step the
             // tolerance allows; a landing after other steps is the remainder of a longer span.
-            let short =
-                if landing && steps == 1 && self.settings.landing == Landing::ThirdOrderFirst {
-                    self.landing_trial(system, h)
-                } else {
-                    None
-                };
+            let short = if landing && steps == 1 {
+                self.short_landing(system, h)
+            } else {
+                None
+            };
             let mut trial = match short.map_or_else(|| self.trial_step(system, h), Some) {
                 Some(trial) if trial.error <= 1.0 => trial,
                 rejected => {
@@ -520,13 +529,25 @@ impl<const N: usize> Integrator<N> {
         Ok(())
     }
 
-    /// The landing step of size `h` by the Bogacki–Shampine pair, if its estimate meets the
-    /// tolerance; None sends the step to Dormand–Prince (its three evaluations are counted).
-    fn landing_trial<S: OdeSystem<N>>(&mut self, system: &S, h: f64) -> Option<Trial<N>> {
+    /// The landing step of size `h` by the Bogacki–Shampine pair, if the settings ask for it,
+    /// the last such landing's estimate predicts a pass, and its estimate is within
+    /// [`LANDING_ACCEPTANCE`]; None sends the step to Dormand–Prince (the pair's evaluations
+    /// are counted).
+    fn short_landing<S: OdeSystem<N>>(&mut self, system: &S, h: f64) -> Option<Trial<N>> {
+        if self.settings.landing != Landing::ThirdOrderFirst {
+            return None;
+        }
+        if self.landing_estimate > LANDING_ACCEPTANCE {
+            // The pair is tried again once the halved estimate would pass.
+            self.landing_estimate *= 0.5;
+            return None;
+        }
         self.stats.evaluations += 3;
         let at = (self.t, &self.x, self.mode);
-        let step = bogacki_shampine::step(system, &self.settings, at, &self.first_stage, h)?;
-        (step.error <= 1.0).then_some(Trial {
+        let step = bogacki_shampine::step(system, &self.settings, at, &self.first_stage, h);
+        self.landing_estimate = step.as_ref().map_or(f64::INFINITY, |s| s.error);
+        let step = step?;
+        (step.error <= LANDING_ACCEPTANCE).then_some(Trial {
             x: step.x,
             error: step.error,
             segment: step.segment,
@@ -744,7 +765,7 @@ impl<const N: usize> Integrator<N> {
 
     /// Bytes of [`Self::to_le_bytes`] without a step in progress (`AHEAD_LEN` more with
     /// one).
-    pub const ENCODED_LEN: usize = 8 * (3 * N + 13) + 6;
+    pub const ENCODED_LEN: usize = 8 * (3 * N + 14) + 6;
 
     /// The whole integrator as little-endian bytes (settings included).
     pub fn to_le_bytes(&self) -> Vec<u8> {
@@ -758,6 +779,7 @@ impl<const N: usize> Integrator<N> {
         f(self.settings.max_step);
         f(self.step);
         f(self.previous_error);
+        f(self.landing_estimate);
         self.first_stage.iter().for_each(|&v| f(v));
         for v in [
             self.settings.max_steps_per_call,
@@ -821,6 +843,7 @@ impl<const N: usize> Integrator<N> {
         let max_step = f();
         let step = f();
         let previous_error = f();
+        let landing_estimate = f();
         let first_stage = std::array::from_fn(|_| f());
         let mut u = || f().to_bits();
         let max_steps_per_call = u();
@@ -857,6 +880,7 @@ impl<const N: usize> Integrator<N> {
             },
             step,
             previous_error,
+            landing_estimate,
             first_stage,
             first_stage_valid,
             stiff_steps,
