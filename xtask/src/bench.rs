@@ -919,6 +919,7 @@ pub fn run(options: &Options) -> Result<(), String> {
     report.line(format!("Measured on {}.", machine()));
     let core = core_section(&mut report)?;
     let fmu = fmu_section(&mut report, &imports)?;
+    report.line(crate::bench_landing::section(imports.plant())?);
     let loops = loop_section(&mut report, &imports)?;
     design_section(&mut report, &imports)?;
     limit_section(&mut report, &core, &fmu);

@@ -1,6 +1,7 @@
 //! `cargo xtask`: the project's tasks.
 
 mod bench;
+mod bench_landing;
 mod control;
 mod cross;
 mod cross_check;
