@@ -10,7 +10,8 @@
 //! Why for landing: a closed loop's 1 ms step is shorter than the step the tolerance allows
 //! (about 2.5 ms at the FMU's rtol 1e-6), so a fifth-order step there buys accuracy nobody
 //! asked for. The landing tries this pair first and takes the Dormand–Prince step when its
-//! estimate fails ([`super::Integrator`]): never a step outside the tolerance.
+//! estimate is not within a tenth of the tolerance ([`super::Integrator`]), so that the FMU's
+//! global error stays what Dormand–Prince gives: never a step outside the tolerance.
 
 use super::{OdeSystem, Segment, Settings, stage};
 use crate::integrator::Mode;
