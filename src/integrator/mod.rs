@@ -4,7 +4,7 @@
 //!   (Hairer, Nørsett & Wanner, *Solving ODEs I*, II.4 and IV.2), the FSAL stage reused.
 //! - A call that lands on its end in one step, shorter than the step the tolerance allows (a
 //!   closed loop's 1 ms doStep against about 2.5 ms), first tries the cheaper
-//!   Bogacki–Shampine 3(2) pair ([`bogacki_shampine`]), and takes the Dormand–Prince step
+//!   Bogacki–Shampine 3(2) pair (`bogacki_shampine.rs`), and takes the Dormand–Prince step
 //!   when that pair's estimate is not within a tenth of the tolerance.
 //! - Lands exactly on every requested end time and resumes there with the step size it had
 //!   ([`Integrator::advance_to`]), or steps on past it and answers from the dense output
