@@ -927,6 +927,7 @@ pub fn run(options: &Options) -> Result<(), String> {
     report.line(format!("Measured on {}.", machine()));
     let core = core_section(&mut report)?;
     let fmu = fmu_section(&mut report, &imports)?;
+    report.line(crate::bench_landing::section(imports.plant())?);
     let loops = loop_section(&mut report, &imports)?;
     let design_targets = design_section(&mut report, &imports)?;
     limit_section(&mut report, &core, &fmu);

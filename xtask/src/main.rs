@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_design;
+mod bench_landing;
 mod bench_study;
 mod control;
 mod cross;
