@@ -137,12 +137,12 @@ fn positive(name: String, value: f64) -> Result<(), InvalidValue> {
 }
 
 /// Checks that a neural excitation is finite and in [0, 1].
-pub fn check_excitation(name: &str, u: f64) -> Result<(), InvalidValue> {
+pub fn check_excitation(name: impl std::fmt::Display, u: f64) -> Result<(), InvalidValue> {
     if u.is_finite() && (0.0..=1.0).contains(&u) {
         Ok(())
     } else {
         Err(InvalidValue::new(
-            name,
+            name.to_string(),
             u,
             "must be a finite excitation in [0, 1]",
         ))

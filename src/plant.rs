@@ -271,7 +271,8 @@ impl<const N: usize, F: Formulation<N, M>, const M: usize, const S: usize> Plant
     /// Sets the inputs for the coming steps; a change restarts the integrator's stages.
     pub fn set_inputs(&mut self, inputs: Inputs<M>) -> Result<(), InvalidValue> {
         for (i, &u) in inputs.excitation.iter().enumerate() {
-            check_excitation(&format!("u{}", i + 1), u)?;
+            // The name is formatted only for the error: this runs at every landing step.
+            check_excitation(format_args!("u{}", i + 1), u)?;
         }
         if !inputs.external_moment.is_finite() {
             return Err(InvalidValue::new(
