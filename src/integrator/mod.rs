@@ -12,7 +12,8 @@
 //! - Discrete modes: the system's right-hand side is evaluated with the mode frozen over each
 //!   step, so every step integrates a smooth field. After an accepted step the mode the system
 //!   calls for is checked; a change is located by bisection on the dense output (Shampine's
-//!   fourth-order interpolant), the step is redone up to that instant, and the integration
+//!   fourth-order interpolant, or the cubic Hermite one after a Bogacki–Shampine landing),
+//!   the step is redone up to that instant, and the integration
 //!   restarts there in the new mode with a fresh first stage.
 //! - The whole state is a plain `Copy` value with a little-endian byte form.
 //! - Failures (a non-finite value, a step below the floor, too many steps) are errors; the
@@ -263,6 +264,9 @@ const STIFF_COUNT: u32 = 15;
 /// tolerances over 3 s of the forearm at low activation (measured by `cargo xtask bench`),
 /// at 0.1 to what Dormand–Prince gives.
 const LANDING_ACCEPTANCE: f64 = 0.1;
+/// The largest landing estimate kept: one that failed, or was not finite, holds the pair off
+/// for four landings (halved at each), then it is tried again.
+const LANDING_ESTIMATE_CAP: f64 = 16.0 * LANDING_ACCEPTANCE;
 
 /// The state of an integration: time, state, mode, step-size history and counters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -545,7 +549,11 @@ impl<const N: usize> Integrator<N> {
         self.stats.evaluations += 3;
         let at = (self.t, &self.x, self.mode);
         let step = bogacki_shampine::step(system, &self.settings, at, &self.first_stage, h);
-        self.landing_estimate = step.as_ref().map_or(f64::INFINITY, |s| s.error);
+        // Capped, so that a failed or non-finite estimate holds the pair off for a few
+        // landings only (halved at each), not for good.
+        self.landing_estimate = step
+            .as_ref()
+            .map_or(LANDING_ESTIMATE_CAP, |s| s.error.min(LANDING_ESTIMATE_CAP));
         let step = step?;
         (step.error <= LANDING_ACCEPTANCE).then_some(Trial {
             x: step.x,

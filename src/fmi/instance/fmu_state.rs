@@ -21,9 +21,10 @@ pub struct SavedState<M> {
 /// Header of a serialized FMU state.
 const MAGIC: &[u8; 8] = b"FOREARM\0";
 /// Version of the serialized format; a blob of another version is rejected. Version 2: the
-/// controller's state holds the parameters of its design too. Both FMI versions write and
-/// read it (the FMI 2 states stepFailed and error have codes of their own).
-const FORMAT_VERSION: u8 = 2;
+/// controller's state holds the parameters of its design too. Version 3: the plant's
+/// integrator holds its landing method and the last landing's error estimate. Both FMI
+/// versions write and read it (the FMI 2 states stepFailed and error have codes of their own).
+const FORMAT_VERSION: u8 = 3;
 
 impl<M: Model, S: Sink> Instance<M, S> {
     /// A copy of the current state for fmi3GetFMUState, fmi2GetFMUstate.
