@@ -401,12 +401,13 @@ class Stop(Exception):
 def test_a_signal_handlers_exception_stops_a_run(fmus):
     variables = Variables(read_model_description(str(fmus["plant"])))
     instance = forearm_master.Fmu(fmus["plant"]).instantiate("plant")
+    time_vr = variables.vrs(["time"])
     refused = []
 
     def handler(signum, frame):
         # Python code that runs during the run: the instance is the run's alone meanwhile.
         try:
-            instance.getFloat64([0])
+            instance.getFloat64(time_vr)
         except RuntimeError as error:
             refused.append(str(error))
         raise Stop
