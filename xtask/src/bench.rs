@@ -447,13 +447,20 @@ fn fmu_section(report: &mut Report, imports: &Imports) -> Result<FmuSteps, Strin
 
 /// The fmpy closed loop, timed by xtask/python/bench_loop.py.
 fn fmpy_loop(repeats: usize) -> Result<serde_json::Value, String> {
+    python_json("xtask/python/bench_loop.py", &[repeats.to_string()])
+}
+
+/// Runs the project's Python `script` (a path from the repository root) in its virtual
+/// environment on the packaged FMUs, then `args`; the JSON object it prints.
+pub(crate) fn python_json(script: &str, args: &[String]) -> Result<serde_json::Value, String> {
     let python = suite::python_env()?;
-    let script = crate::root().join("xtask/python/bench_loop.py");
+    let script = crate::root().join(script);
     let fmus = crate::fmu::package_all()?;
     let output = Command::new(python)
+        .env("PYTHONPATH", crate::root().join("xtask/python"))
         .arg(&script)
         .args(&fmus)
-        .arg(repeats.to_string())
+        .args(args)
         .output()
         .map_err(|e| format!("{}: {e}", script.display()))?;
     if !output.status.success() {

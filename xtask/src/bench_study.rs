@@ -2,10 +2,8 @@
 //! master (`forearm_master`, xtask/pymaster) on 1 and 2 workers and through fmpy, and one
 //! closed loop from Python through the compiled master, timed by xtask/python/bench_sweep.py.
 
-use crate::bench::Report;
-use crate::{fmu, root, suite};
+use crate::bench::{Report, python_json};
 use serde_json::Value;
-use std::process::Command;
 
 /// The issue 18 targets this section measures.
 const TARGET_RUNS_PER_S: f64 = 300.0;
@@ -30,24 +28,7 @@ fn number(value: &Value, path: &[&str]) -> Result<f64, String> {
 
 /// Runs bench_sweep.py on the packaged FMUs and reports its figures.
 pub fn study_section(report: &mut Report) -> Result<StudyFigures, String> {
-    let python = suite::python_env()?;
-    let fmus = fmu::package_all()?;
-    let script = root().join("xtask/python/bench_sweep.py");
-    let output = Command::new(python)
-        .env("PYTHONPATH", root().join("xtask/python"))
-        .arg(&script)
-        .args(&fmus)
-        .output()
-        .map_err(|e| format!("{}: {e}", script.display()))?;
-    if !output.status.success() {
-        return Err(format!(
-            "{} failed: {}",
-            script.display(),
-            String::from_utf8_lossy(&output.stderr)
-        ));
-    }
-    let figures: Value =
-        serde_json::from_slice(&output.stdout).map_err(|e| format!("{}: {e}", script.display()))?;
+    let figures = python_json("xtask/python/bench_sweep.py", &[])?;
     let get = |path: &[&str]| number(&figures, path);
     report.heading(
         "8. Studies: xtask/studies/monte_carlo.toml (400 subjects, full-state LQR, 3 s at \
