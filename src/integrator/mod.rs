@@ -1317,22 +1317,38 @@ mod tests {
     fn a_switch_inside_a_third_order_landing_is_located() {
         // The ball's free flight is quadratic in t, so the cubic interpolant of a
         // Bogacki–Shampine landing is exact and the floor is found as from Dormand–Prince.
-        let mut integrator = Integrator::new(0.0, [1.0, 0.0], 0, Settings::default());
-        let mut switch_time = None;
-        for k in 1..=460 {
-            integrator.restart();
-            integrator
-                .advance_observed(&Bouncer, k as f64 * 1e-3, |segment| {
-                    if switch_time.is_none() && segment.eval(segment.t1)[0] <= 1e-9 {
-                        switch_time = Some(segment.t1);
-                    }
-                })
-                .unwrap();
-        }
+        let land = |landing: Landing| {
+            let settings = Settings {
+                landing,
+                ..Settings::default()
+            };
+            let mut integrator = Integrator::new(0.0, [1.0, 0.0], 0, settings);
+            let mut switch_time = None;
+            for k in 1..=460 {
+                integrator.restart();
+                integrator
+                    .advance_observed(&Bouncer, k as f64 * 1e-3, |segment| {
+                        if switch_time.is_none() && segment.eval(segment.t1)[0] <= 1e-9 {
+                            switch_time = Some(segment.t1);
+                        }
+                    })
+                    .unwrap();
+            }
+            (integrator, switch_time.unwrap())
+        };
+        let (integrator, switch_time) = land(Landing::ThirdOrderFirst);
         let impact = (2.0 / 9.81_f64).sqrt();
-        assert!((switch_time.unwrap() - impact).abs() < 1e-9);
+        assert!((switch_time - impact).abs() < 1e-9);
         assert_eq!(integrator.stats().mode_switches, 1);
         assert_eq!(integrator.mode(), 1);
+        // The pair landed the steps: fewer evaluations than Dormand–Prince alone.
+        let (alone, _) = land(Landing::DormandPrince);
+        assert!(
+            integrator.stats().evaluations < alone.stats().evaluations * 2 / 3,
+            "{:?} against {:?}",
+            integrator.stats(),
+            alone.stats()
+        );
     }
 
     struct Blowup;

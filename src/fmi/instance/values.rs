@@ -490,6 +490,57 @@ mod tests {
     }
 
     #[test]
+    fn a_get_with_an_unknown_reference_writes_no_value() {
+        let (mut i, messages) = stepping();
+        let mut values = [f64::NAN; 3];
+        let status = i.get_float64(&[plant::U1, 9999, plant::ANGLE], &mut values);
+        assert_eq!(status, Status::Error);
+        assert!(last(&messages).contains("value reference 9999"));
+        assert!(values.iter().all(|v| v.is_nan()), "{values:?}");
+    }
+
+    #[test]
+    fn excitations_read_together_equal_those_read_one_by_one() {
+        let mut i = Instance::<LqrModel, Recorder>::new(
+            "lqr",
+            lqr::DESCRIPTION.instantiation_token,
+            false,
+            Recorder::default(),
+        )
+        .map_err(|(_, message)| message)
+        .unwrap();
+        assert_eq!(i.enter_initialization_mode(None, 0.0, None), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        // A measurement away from the operating point, so that u is not u_op.
+        let y: Vec<u32> = (0..8).map(|k| lqr::Y1 + k).collect();
+        let mut measured = vec![0.0; 8];
+        assert_eq!(i.get_float64(&y, &mut measured), Status::Ok);
+        measured[0] += 0.1;
+        assert_eq!(i.set_float64(&y, &measured), Status::Ok);
+        // Mixed, repeated and out of order, the excitations among other variables (no time,
+        // whose reads go one by one).
+        let vrs = [lqr::U1 + 1, lqr::X_OP, lqr::U1, lqr::Y1, lqr::U1 + 1];
+        let mut together = [f64::NAN; 5];
+        assert_eq!(i.get_float64(&vrs, &mut together), Status::Ok);
+        let one_by_one: Vec<f64> = vrs
+            .iter()
+            .map(|&vr| {
+                let mut value = [f64::NAN];
+                assert_eq!(i.get_float64(&[vr], &mut value), Status::Ok);
+                value[0]
+            })
+            .collect();
+        assert_eq!(together.to_vec(), one_by_one);
+        let mut excitations = [f64::NAN; 2];
+        assert_eq!(
+            i.get_float64(&[lqr::U1, lqr::U1 + 1], &mut excitations),
+            Status::Ok
+        );
+        assert_eq!(excitations, [one_by_one[2], one_by_one[0]]);
+        assert_ne!(excitations[0], 0.0, "the law acts on the deviation");
+    }
+
+    #[test]
     fn inputs_out_of_range_are_clamped_with_a_warning() {
         let (mut i, messages) = stepping();
         assert_eq!(i.set_float64(&[plant::U1], &[1.5]), Status::Warning);
