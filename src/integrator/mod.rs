@@ -1215,9 +1215,12 @@ mod tests {
         let bytes = Integrator::new(0.0, [1.0, 0.0], 0, Settings::default()).to_le_bytes();
         assert!(Integrator::<2>::from_le_bytes(&bytes[..bytes.len() - 1]).is_none());
         assert!(Integrator::<3>::from_le_bytes(&bytes).is_none());
-        let mut bad = bytes.clone();
-        *bad.last_mut().unwrap() = 7;
-        assert!(Integrator::<2>::from_le_bytes(&bad).is_none());
+        // The last two bytes: the first stage's validity, then the landing method.
+        for at in [bytes.len() - 2, bytes.len() - 1] {
+            let mut bad = bytes.clone();
+            bad[at] = 7;
+            assert!(Integrator::<2>::from_le_bytes(&bad).is_none(), "byte {at}");
+        }
     }
 
     #[test]
